@@ -6,7 +6,8 @@ D[i, j] = cost[i, j] + min(D[i-1, j-1], D[i-1, j], D[i, j-1]). Backtracking from
 prefers the diagonal, then (i-1, j), then (i, j-1), on equal accumulated distances.
 
 Two implementations of the same recurrence: a compiled one (numba, when it is installed: the rig's
-venv has it) and a numpy one (each band row vectorized through D[i, j] = min_k<=j (A[k] - C[k]) + C[j],
+venv has it; anti-diagonal by anti-diagonal, storing only the step directions for the backtrack) and a
+numpy one (each band row vectorized through D[i, j] = min_k<=j (A[k] - C[k]) + C[j],
 A: row cost plus the best of the two upper neighbours, C: cumulative row cost). They agree on the
 path except where two accumulated distances tie to the last few bits (the numpy form sums in another
 order); ``uses_numba()`` says which one :func:`dtw_path` uses. Set ``HBM_RATING_NO_NUMBA=1`` to force
@@ -82,43 +83,52 @@ def dtw_path_numpy(x: NDArray[np.float64], y: NDArray[np.float64],
 
 
 def _dtw_kernel(x: NDArray[np.float64], y: NDArray[np.float64], w: int) -> tuple[NDArray[np.intp], NDArray[np.intp]]:
-    """The recurrence and the backtrack cell by cell (compiled by numba; plain Python is far too slow).
+    """The recurrence by anti-diagonals, then the backtrack through stored step directions (compiled by numba).
 
-    Band row i is stored in columns 1..width of ``dist[i]`` (cell (i, j) at column j - i + w + 1);
-    columns 0 and width + 1 and the cells outside 0 <= j < m stay +inf, so no step needs a bounds test.
+    Cells (i, j) with i + j = s depend only on the anti-diagonals s - 1 (up (i-1, j), left (i, j-1)) and
+    s - 2 (diagonal (i-1, j-1)), so each anti-diagonal is one loop without a carried dependency (it
+    vectorizes). The operations per cell are those of the row-by-row form: D = (x_i - y_j)^2 + min of the
+    three (a minimum is exact in any order), so D and the path are bit-identical. Three rolling rows hold
+    D of anti-diagonals s, s-1, s-2, indexed by i + 1, with +inf just outside each anti-diagonal's valid
+    cells (band and grid); ``step[s, i - lo(s)]`` keeps the backtrack's choice at each cell, made with
+    the same tie rule (0 diagonal, 1 up, 2 left), so the backtrack needs no D matrix.
     """
     m = x.size
-    width = 2 * w + 1
     inf = np.inf
-    dist = np.full((m, width + 2), inf)
-    for i in range(m):
-        lo = max(0, i - w)
-        hi = min(m - 1, i + w)
-        off = w + 1 - i  # column of (i, j) is j + off
-        xi = x[i]
-        if i == 0:
-            d = xi - y[0]
-            acc = d * d
-            dist[0, off] = acc
-            for j in range(1, hi + 1):
-                d = xi - y[j]
-                acc += d * d
-                dist[0, j + off] = acc
-            continue
-        prev = dist[i - 1]
-        row = dist[i]
-        left = inf
-        for j in range(lo, hi + 1):
-            k = j + off
-            best = prev[k]  # diagonal (i-1, j-1): column j-1 + off + 1 in the row above
-            up = prev[k + 1]  # (i-1, j)
-            if up < best:
-                best = up
-            if left < best:
-                best = left
-            d = xi - y[j]
-            left = d * d + best
-            row[k] = left
+    y_rev = y[::-1].copy()  # y[s - i] = y_rev[m - 1 - s + i]: ascending in i along an anti-diagonal
+    rows = np.full((3, m + 2), inf)
+    step = np.empty((2 * m - 1, w + 1), dtype=np.int8)  # at most w + 1 band cells per anti-diagonal
+    d = x[0] - y[0]
+    rows[0, 1] = d * d
+    for s in range(1, 2 * m - 1):
+        lo = max(0, s - (m - 1))  # valid i: 0 <= i, j < m and |i - j| <= w
+        if s > w:
+            lo = max(lo, (s - w + 1) // 2)
+        hi = min(m - 1, s, (s + w) // 2)
+        cur = rows[s % 3]
+        prev = rows[(s - 1) % 3]
+        cur[lo] = inf  # i = lo - 1 and hi + 1: the only cells outside [lo, hi] that s + 1 and s + 2 read
+        cur[hi + 2] = inf
+        xs = x[lo:hi + 1]
+        ys = y_rev[m - 1 - s + lo:m - s + hi]
+        diag = rows[(s - 2) % 3][lo:hi + 1]  # (i-1, j-1)
+        up = prev[lo:hi + 1]  # (i-1, j)
+        left = prev[lo + 1:hi + 2]  # (i, j-1)
+        out = cur[lo + 1:hi + 2]
+        choice = step[s]
+        for q in range(hi - lo + 1):
+            if up[q] <= left[q]:
+                best = up[q]
+                c = 1
+            else:
+                best = left[q]
+                c = 2
+            if diag[q] <= best:
+                best = diag[q]
+                c = 0
+            d = xs[q] - ys[q]
+            out[q] = d * d + best
+            choice[q] = c
     ix = np.empty(2 * m, dtype=np.intp)
     iy = np.empty(2 * m, dtype=np.intp)
     n = 0
@@ -127,14 +137,15 @@ def _dtw_kernel(x: NDArray[np.float64], y: NDArray[np.float64], w: int) -> tuple
     ix[0] = i
     iy[0] = j
     while i > 0 or j > 0:
-        k = j - i + w + 1
-        d_diag = dist[i - 1, k] if i > 0 else inf
-        d_up = dist[i - 1, k + 1] if i > 0 else inf
-        d_left = dist[i, k - 1]
-        if d_diag <= d_up and d_diag <= d_left:
+        s = i + j
+        lo = max(0, s - (m - 1))
+        if s > w:
+            lo = max(lo, (s - w + 1) // 2)
+        c = step[s, i - lo]
+        if c == 0:
             i -= 1
             j -= 1
-        elif d_up <= d_left:
+        elif c == 1:
             i -= 1
         else:
             j -= 1

@@ -3,6 +3,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -76,6 +78,24 @@ def test_a_shifted_copy_is_aligned_exactly() -> None:
     inner = (ix > 20) & (ix < 250)
     assert np.median(iy[inner] - ix[inner]) == pytest.approx(15, abs=1)
     assert np.sum(np.abs(x[ix] - y[iy])) < 0.05 * np.sum(np.abs(x - y))
+
+
+@pytest.mark.parametrize("impl", ["compiled", "numpy"])
+def test_path_on_the_lebarbe_loops_equals_the_reference(shared_dir: Path, impl: str) -> None:
+    """Real inputs as ISO/TS 18571 rates them: the Lebarbe 6.7 m/s max curve against the mean, at 1000 arc
+    lengths, each component; the full length (radius 99) and a 148-sample shifted overlap (radius 85)."""
+    from hbm_rating import load_reference
+    from hbm_rating.cross_plot import resample_cross_plot
+
+    ref = load_reference("lebarbe2012_thorax_frontal_6_7")
+    _, rxs, rys, cxs, cys = resample_cross_plot(*ref.mean, *ref.upper, n=1000)
+    fn = dtw.dtw_path if impl == "compiled" else dtw.dtw_path_numpy
+    for c, r in ((cxs, rxs), (cys, rys)):
+        for cs, rs, radius in ((c, r, 99), (c[148:], r[:-148], 85)):
+            ix, iy = fn(cs, rs, radius)
+            ex, ey, total = _reference_path(cs, rs, radius)
+            assert ix.tolist() == ex and iy.tolist() == ey
+            assert float(np.sum((cs[ix] - rs[iy]) ** 2)) == pytest.approx(total, rel=1e-12)
 
 
 def test_compiled_kernel_is_used_in_the_rig_venv() -> None:
