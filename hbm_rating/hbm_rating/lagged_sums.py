@@ -1,7 +1,11 @@
-"""Sums over the overlapping parts of two signals for every shift, by one FFT cross-correlation.
+"""Sums over the overlapping parts of two signals for every shift |k| <= max_lag.
 
 Shared by the ISO/TS 18571 phase search (Pearson correlation) and the CORA cross-correlation
-(normalized cross-correlation): no Python loop over shifts.
+(normalized cross-correlation): no Python loop over shifts. The per-shift sums of each signal and of
+its squares come from cumulative sums. The cross sums come from a compiled kernel (numba, see jit.py)
+that accumulates only the lags |k| <= max_lag, each in ascending sample order; without numba from one
+full cross-correlation (scipy.signal.correlate, all 2n - 1 lags). The two agree to rounding (~1e-15
+relative: BLAS sums in another order).
 """
 
 from __future__ import annotations
@@ -12,7 +16,9 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.signal import correlate
 
-__all__ = ["LaggedSums", "lagged_sums", "preferred_order"]
+from .jit import compiled
+
+__all__ = ["LaggedSums", "lagged_sums", "lagged_sums_numpy", "preferred_order"]
 
 
 @dataclass(frozen=True)
@@ -30,7 +36,20 @@ class LaggedSums:
 
 
 def lagged_sums(reference: NDArray[np.float64], comparison: NDArray[np.float64], max_lag: int) -> LaggedSums:
-    """Overlap sums of comparison (x) and reference (y) for lags -max_lag..max_lag."""
+    """Overlap sums of comparison (x) and reference (y) for lags -max_lag..max_lag (equal lengths n,
+    0 <= max_lag < n). Compiled when numba is available, else :func:`lagged_sums_numpy`."""
+    n = reference.size
+    kernel = compiled(_lagged_sums_kernel)
+    if kernel is None or comparison.size != n or not 0 <= max_lag < n:
+        return lagged_sums_numpy(reference, comparison, max_lag)
+    sxy, sx, sxx, sy, syy = kernel(np.ascontiguousarray(reference, dtype=np.float64),
+                                   np.ascontiguousarray(comparison, dtype=np.float64), int(max_lag))
+    lags = np.arange(-max_lag, max_lag + 1)
+    return LaggedSums(lags=lags, m=(n - np.abs(lags)).astype(np.float64), sxy=sxy, sx=sx, sxx=sxx, sy=sy, syy=syy)
+
+
+def lagged_sums_numpy(reference: NDArray[np.float64], comparison: NDArray[np.float64], max_lag: int) -> LaggedSums:
+    """:func:`lagged_sums` from one full cross-correlation and cumulative sums (the fallback without numba)."""
     n = reference.size
     full = correlate(comparison, reference, mode="full", method="auto")  # full[k + n - 1] = sum c[i+k] r[i]
     lags = np.arange(-max_lag, max_lag + 1)
@@ -45,6 +64,56 @@ def lagged_sums(reference: NDArray[np.float64], comparison: NDArray[np.float64],
     return LaggedSums(lags=lags, m=(n - k).astype(np.float64), sxy=full[lags + n - 1],
                       sx=c1[c_hi] - c1[c_lo], sxx=c2[c_hi] - c2[c_lo],
                       sy=r1[r_hi] - r1[r_lo], syy=r2[r_hi] - r2[r_lo])
+
+
+def _lagged_sums_kernel(reference: NDArray[np.float64], comparison: NDArray[np.float64], max_lag: int
+                        ) -> tuple[NDArray[np.float64], ...]:
+    """(sxy, sx, sxx, sy, syy) at lags -max_lag..max_lag, cell by cell (compiled by numba).
+
+    The cross sums are accumulated sample by sample over all lags at once (the inner loop runs over
+    lags, so it vectorizes), each lag in ascending sample order. The other sums are differences of
+    sequential cumulative sums, the same operations as :func:`lagged_sums_numpy`.
+    """
+    n = reference.size
+    big = max_lag
+    nl = 2 * big + 1
+    sxy = np.zeros(nl)
+    for i in range(n):
+        ri = reference[i]
+        k_lo = max(-big, -i)  # lags whose overlap holds sample i of the reference: 0 <= i + k < n
+        k_hi = min(big, n - 1 - i)
+        c = comparison[i + k_lo:i + k_hi + 1]
+        out = sxy[k_lo + big:k_hi + big + 1]
+        for q in range(k_hi - k_lo + 1):
+            out[q] += c[q] * ri
+    c1 = np.zeros(n + 1)
+    c2 = np.zeros(n + 1)
+    r1 = np.zeros(n + 1)
+    r2 = np.zeros(n + 1)
+    for i in range(n):
+        c = comparison[i]
+        r = reference[i]
+        c1[i + 1] = c1[i] + c
+        c2[i + 1] = c2[i] + c * c
+        r1[i + 1] = r1[i] + r
+        r2[i + 1] = r2[i] + r * r
+    sx = np.empty(nl)
+    sxx = np.empty(nl)
+    sy = np.empty(nl)
+    syy = np.empty(nl)
+    for t in range(nl):
+        k = t - big
+        if k >= 0:  # comparison[k:] with reference[:n-k]
+            sx[t] = c1[n] - c1[k]
+            sxx[t] = c2[n] - c2[k]
+            sy[t] = r1[n - k] - r1[0]
+            syy[t] = r2[n - k] - r2[0]
+        else:  # comparison[:n+k] with reference[-k:]
+            sx[t] = c1[n + k] - c1[0]
+            sxx[t] = c2[n + k] - c2[0]
+            sy[t] = r1[n] - r1[-k]
+            syy[t] = r2[n] - r2[-k]
+    return sxy, sx, sxx, sy, syy
 
 
 def preferred_order(lags: NDArray[np.int64]) -> NDArray[np.intp]:

@@ -124,3 +124,33 @@ def test_points_in_polygon_compiled_equals_numpy() -> None:
     # the area fraction inside equals the star's area (shoelace) over the square's, to sampling error
     area = 0.5 * abs(np.dot(px, np.roll(py, -1)) - np.dot(py, np.roll(px, -1)))
     assert np.mean(got[40:]) == pytest.approx(area / 3.2**2, abs=0.03)
+
+
+def _lebarbe_components() -> list[tuple[np.ndarray, np.ndarray]]:
+    """(reference, comparison) pairs as the cross-plot rating sees them: the Lebarbe 6.7 m/s mean loop and
+    its max curve at 1000 arc lengths, x and y components."""
+    from hbm_rating import load_reference
+    from hbm_rating.cross_plot import resample_cross_plot
+
+    ref = load_reference("lebarbe2012_thorax_frontal_6_7")
+    _, rxs, rys, cxs, cys = resample_cross_plot(*ref.mean, *ref.upper, n=1000)
+    return [(rxs, cxs), (rys, cys)]
+
+
+@pytest.mark.parametrize("max_lag", [0, 1, 120, 200, 999])
+def test_lagged_sums_compiled_equals_numpy_and_a_loop(shared_dir: Path, max_lag: int) -> None:
+    from hbm_rating.lagged_sums import lagged_sums, lagged_sums_numpy, preferred_order
+
+    for r, c in _lebarbe_components():
+        c = c - 0.3 * c.mean()  # not a copy of the reference's level: the correlation has one clear peak
+        got, ref = lagged_sums(r, c, max_lag), lagged_sums_numpy(r, c, max_lag)
+        for name in ("lags", "m", "sx", "sxx", "sy", "syy"):  # the same cumulative sums, bit for bit
+            np.testing.assert_array_equal(getattr(got, name), getattr(ref, name), err_msg=name)
+        n = r.size
+        loop = [float(np.dot(c[k:], r[:n - k])) if k >= 0 else float(np.dot(c[:n + k], r[-k:])) for k in got.lags]
+        np.testing.assert_allclose(got.sxy, loop, rtol=1e-12, atol=1e-12 * float(np.max(np.abs(loop))))
+        np.testing.assert_allclose(ref.sxy, loop, rtol=1e-12, atol=1e-12 * float(np.max(np.abs(loop))))
+        order = preferred_order(got.lags)
+        k_got = got.sxy / np.sqrt(got.sxx * got.syy)
+        k_ref = ref.sxy / np.sqrt(ref.sxx * ref.syy)
+        assert got.lags[order[np.argmax(k_got[order])]] == ref.lags[order[np.argmax(k_ref[order])]]
