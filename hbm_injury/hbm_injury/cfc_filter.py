@@ -5,11 +5,18 @@ The 2-pole Butterworth difference equation of SAE J211-1 Appendix C,
 is run forward and then backward (phaseless, 4 poles in total). Coefficients and the design constant
 (SAE 2.0775, ISO 6487 25/12) come from data/cfc.yaml. Ends: the record is extended at both ends by an
 inverted mirror image (see data/cfc.yaml 'end_treatment'), filtered, and cut back to its length.
+
+:func:`cfc_filter_rows` filters the rows of a table, each with its own class. With numba (jit.py) one compiled
+kernel runs every row at once (the rows side by side, so one time step of all rows is a vector operation);
+it evaluates the difference equation exactly as scipy's lfilter does (transposed direct form II, the same
+products and sums in the same order, no fused multiply-add), so its rows equal :func:`cfc_filter`'s bit for bit.
+Without numba the rows are filtered with one :func:`cfc_filter` call per class.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from functools import lru_cache
 
 import numpy as np
@@ -17,8 +24,9 @@ from scipy.signal import lfilter, lfilter_zi
 
 from .data import cfc_data
 from .errors import InvalidParameterError, InvalidSignalError
+from .jit import compiled
 
-__all__ = ["cfc_coefficients", "cfc_filter", "design_constant"]
+__all__ = ["cfc_coefficients", "cfc_filter", "cfc_filter_rows", "design_constant"]
 
 
 def design_constant(standard: str = "sae") -> float:
@@ -98,3 +106,88 @@ def cfc_filter(signal: np.ndarray, sample_rate_hz: float, cfc: float, *, standar
     z, _ = lfilter(b, a, yr, axis=-1, zi=zi * yr[..., :1])
     out = z[..., ::-1][..., npad:npad + n]
     return np.ascontiguousarray(np.moveaxis(out, -1, axis) if moved else out)
+
+
+def cfc_filter_rows(table: np.ndarray, sample_rate_hz: float, classes: Sequence[float], *,
+                    standard: str = "sae") -> np.ndarray:
+    """Row r of the 2-D `table` (any unit per row, samples along axis 1 at `sample_rate_hz` Hz) filtered with CFC
+    ``classes[r]``: a new (rows, n) float64 array whose rows equal ``cfc_filter(table[r], sample_rate_hz,
+    classes[r])`` bit for bit. Errors as :func:`cfc_filter`."""
+    x = np.asarray(table, dtype=float)
+    if x.ndim != 2 or x.shape[0] != len(classes):
+        raise InvalidSignalError(f"table must be 2-D with one row per class ({len(classes)}), got shape {x.shape}")
+    kernel = compiled(_rows_kernel)
+    if kernel is None or x.shape[0] == 0 or x.shape[1] < 3 or not np.isfinite(x).all():
+        return _rows_by_class(x, sample_rate_hz, classes, standard)  # also raises cfc_filter's errors
+    try:
+        coef, pad_s = _row_coefficients(sample_rate_hz, tuple(classes), standard)
+    except TypeError:  # an unhashable argument: not a number; cfc_coefficients names it
+        return _rows_by_class(x, sample_rate_hz, classes, standard)
+    result: np.ndarray = kernel(np.ascontiguousarray(x), coef, _pad_length(x.shape[1], sample_rate_hz, pad_s))
+    return result
+
+
+def _rows_by_class(x: np.ndarray, sample_rate_hz: float, classes: Sequence[float], standard: str) -> np.ndarray:
+    """cfc_filter_rows without the kernel: one 2-D cfc_filter call per class."""
+    out = np.empty_like(x)
+    by_class: dict[float, list[int]] = {}
+    for r, cfc in enumerate(classes):
+        by_class.setdefault(cfc, []).append(r)
+    for cfc, rows in by_class.items():
+        out[rows] = cfc_filter(x[rows], sample_rate_hz, cfc, standard=standard)
+    return out
+
+
+@lru_cache(maxsize=64)
+def _row_coefficients(sample_rate_hz: float, classes: tuple[float, ...], standard: str) -> tuple[np.ndarray, float]:
+    """((7, rows) array of b0, b1, b2, a1, a2 (scipy form, a0 = 1) and the two lfilter_zi values per row, pad
+    duration in s) for the kernel, computed once per class list."""
+    coef = np.empty((7, len(classes)))
+    pad_s = 0.0
+    for r, cfc in enumerate(classes):
+        b, a, zi, pad_s = _design(sample_rate_hz, cfc, standard)
+        coef[:, r] = (b[0], b[1], b[2], a[1], a[2], zi[0], zi[1])
+    coef.flags.writeable = False
+    return coef, pad_s
+
+
+def _rows_kernel(x: np.ndarray, coef: np.ndarray, npad: int) -> np.ndarray:
+    """The compiled form of cfc_filter over the rows of `x` (rows, n), row r with the coefficients coef[:, r]
+    (see _row_coefficients), `npad` samples of inverted mirror at each end.
+
+    The padded record is stored time-major (ext[k, r]), so the inner loop over rows is a vector operation. Each
+    step is scipy lfilter's transposed direct form II for a0 = 1: y = z0 + b0 x; z0 = z1 + x b1 - y a1;
+    z1 = x b2 - y a2, starting from zi * (first sample). The backward pass is the same loop over the
+    time-reversed forward output.
+    """
+    rows, n = x.shape
+    m = n + 2 * npad
+    ext = np.empty((m, rows))
+    for k in range(npad):
+        for r in range(rows):
+            ext[k, r] = 2.0 * x[r, 0] - x[r, npad - k]
+    for k in range(n):
+        for r in range(rows):
+            ext[npad + k, r] = x[r, k]
+    for k in range(npad):
+        for r in range(rows):
+            ext[npad + n + k, r] = 2.0 * x[r, n - 1] - x[r, n - 2 - k]
+    b0, b1, b2 = coef[0].copy(), coef[1].copy(), coef[2].copy()
+    a1, a2 = coef[3].copy(), coef[4].copy()
+    for p in range(2):
+        z0 = coef[5] * ext[0]
+        z1 = coef[6] * ext[0]
+        for k in range(m):
+            for r in range(rows):
+                xn = ext[k, r]
+                yn = z0[r] + b0[r] * xn
+                z0[r] = z1[r] + xn * b1[r] - yn * a1[r]
+                z1[r] = xn * b2[r] - yn * a2[r]
+                ext[k, r] = yn
+        if p == 0:
+            ext = ext[::-1].copy()  # the backward pass runs forward over the reversed record
+    out = np.empty((rows, n))
+    for k in range(n):
+        for r in range(rows):
+            out[r, k] = ext[m - 1 - npad - k, r]  # ext is time-reversed after the backward pass
+    return out

@@ -10,7 +10,7 @@ from typing import Any
 import numpy as np
 
 from . import abdomen, femur, head, neck, pelvis, thorax
-from .cfc_filter import cfc_filter
+from .cfc_filter import cfc_filter, cfc_filter_rows
 from .data import limits
 from .errors import UnknownCriterionError
 from .fir100 import fir100_after_prefilter, fir100_spec
@@ -79,16 +79,13 @@ class EvalContext:
         return self._cache[key]
 
     def prefilter(self, pairs: Iterable[tuple[str, int]]) -> None:
-        """Filter the (code, cfc) pairs not filtered yet with one 2-D call per class (row by row the same
+        """Filter the (code, cfc) pairs not filtered yet with one cfc_filter_rows call (row by row the same
         numbers as :meth:`filtered` would give one channel at a time)."""
-        by_cfc: dict[int, list[str]] = {}
-        for code, cfc in pairs:
-            if code in self.channels and (code, cfc) not in self._cache and code not in by_cfc.setdefault(cfc, []):
-                by_cfc[cfc].append(code)
-        for cfc, codes in by_cfc.items():
-            if codes:
-                rows = cfc_filter(np.stack([self.channels[c] for c in codes]), self.sample_rate_hz, cfc)
-                self._cache.update({(code, cfc): row for code, row in zip(codes, rows, strict=True)})
+        todo = list(dict.fromkeys(pair for pair in pairs if pair[0] in self.channels and pair not in self._cache))
+        if todo:
+            rows = cfc_filter_rows(np.stack([self.channels[code] for code, _ in todo]), self.sample_rate_hz,
+                                   [cfc for _, cfc in todo])
+            self._cache.update(zip(todo, rows, strict=True))
 
     def fir100(self, code: str) -> np.ndarray:
         """Channel `code` (SI) FIR100-filtered (FMVSS 214, data/fir100.yaml) on its 1600 Hz grid, computed once."""
