@@ -47,16 +47,47 @@ def corridor_hit(time_s: ArrayLike, response: ArrayLike, corridor_time_s: ArrayL
 
 def _points_in_polygon_kernel(x: NDArray[np.float64], y: NDArray[np.float64], px: NDArray[np.float64],
                               py: NDArray[np.float64]) -> NDArray[np.bool_]:
-    """Ray casting point by point, edge by edge (compiled by numba; the same arithmetic as the numpy form)."""
+    """Ray casting through the edges of each point's horizontal slab only (compiled by numba).
+
+    An edge (y1, y2) counts for a point at height yy when (y1 > yy) != (y2 > yy), i.e.
+    min(y1, y2) <= yy < max(y1, y2). With u the sorted distinct vertex heights and yy in the slab
+    u[b] <= yy < u[b + 1], that holds exactly for the edges with min <= u[b] and max >= u[b + 1]; those
+    are listed per slab once, and each point tests only its slab's edges, with the same arithmetic as
+    the numpy form (the parity of the crossings does not depend on their order).
+    """
     n, m = x.size, px.size
+    u = np.unique(py)
+    n_slab = u.size - 1
+    first = np.zeros(n_slab + 1, dtype=np.intp)  # slab b's edges: edges[first[b]:first[b + 1]]
+    lo = np.empty(m, dtype=np.intp)
+    hi = np.empty(m, dtype=np.intp)
+    for e in range(m):
+        y1 = py[e]
+        y2 = py[e + 1] if e + 1 < m else py[0]
+        lo[e] = np.searchsorted(u, min(y1, y2))  # edge e spans the slabs lo[e] .. hi[e] - 1
+        hi[e] = np.searchsorted(u, max(y1, y2))
+        for b in range(lo[e], hi[e]):
+            first[b + 1] += 1
+    for b in range(n_slab):
+        first[b + 1] += first[b]
+    fill = first[:-1].copy()
+    edges = np.empty(first[n_slab], dtype=np.intp)
+    for e in range(m):
+        for b in range(lo[e], hi[e]):
+            edges[fill[b]] = e
+            fill[b] += 1
     out = np.zeros(n, dtype=np.bool_)
     for k in range(n):
         xx, yy = x[k], y[k]
+        b = np.searchsorted(u, yy, side="right") - 1
+        if b < 0 or b >= n_slab:  # below or above every vertex (or on the top one): no edge crossed
+            continue
         inside = False
-        for e in range(m):
+        for q in range(first[b], first[b + 1]):
+            e = edges[q]
             x1, y1 = px[e], py[e]
             x2, y2 = (px[e + 1], py[e + 1]) if e + 1 < m else (px[0], py[0])
-            if (y1 > yy) != (y2 > yy) and xx < x1 + (yy - y1) * (x2 - x1) / (y2 - y1):
+            if xx < x1 + (yy - y1) * (x2 - x1) / (y2 - y1):
                 inside = not inside
         out[k] = inside
     return out
@@ -66,7 +97,8 @@ def points_in_polygon(x: NDArray[np.float64], y: NDArray[np.float64], px: NDArra
                       py: NDArray[np.float64]) -> NDArray[np.bool_]:
     """Even-odd (ray casting) test of the points (x, y) against the closed polygon (px, py); (n,) bool.
 
-    Compiled point by point when numba is available (see jit.py), else one (n, edges) numpy array.
+    Compiled (each point against the edges of its horizontal slab) when numba is available (see jit.py),
+    else one (n, edges) numpy array.
     """
     kernel = compiled(_points_in_polygon_kernel)
     if kernel is not None:

@@ -154,3 +154,38 @@ def test_lagged_sums_compiled_equals_numpy_and_a_loop(shared_dir: Path, max_lag:
         k_got = got.sxy / np.sqrt(got.sxx * got.syy)
         k_ref = ref.sxy / np.sqrt(ref.sxx * ref.syy)
         assert got.lags[order[np.argmax(k_got[order])]] == ref.lags[order[np.argmax(k_ref[order])]]
+
+
+def test_points_in_polygon_compiled_equals_numpy_on_the_lebarbe_band(shared_dir: Path) -> None:
+    """The band polygon of the Lebarbe 6.7 m/s max and min curves: the resampled mean and max loops, random
+    points, and points at the vertex heights (where the slab boundaries of the compiled form lie)."""
+    from hbm_rating import band_polygon, load_reference
+    from hbm_rating.corridor_hit import points_in_polygon, points_in_polygon_numpy
+    from hbm_rating.cross_plot import resample_cross_plot
+
+    ref = load_reference("lebarbe2012_thorax_frontal_6_7")
+    px, py = band_polygon(*ref.upper, *ref.lower)
+    _, rxs, rys, cxs, cys = resample_cross_plot(*ref.mean, *ref.upper, n=1000)
+    rng = np.random.default_rng(11)
+    x = rng.uniform(px.min() - 0.01, px.max() + 0.01, 5000)
+    y = rng.uniform(py.min() - 100.0, py.max() + 100.0, 5000)
+    x[: px.size], y[: px.size] = px, py  # the vertices themselves
+    y[px.size: 3 * px.size] = np.tile(py, 2)  # random x at every vertex height
+    for cx, cy in ((x, y), (rxs, rys), (cxs, cys)):
+        np.testing.assert_array_equal(points_in_polygon(cx, cy, px, py), points_in_polygon_numpy(cx, cy, px, py))
+    inside = points_in_polygon(x, y, px, py)
+    assert 0.01 < np.mean(inside) < 0.99  # both outcomes occur
+    assert np.mean(points_in_polygon(rxs, rys, px, py)) > 0.95  # the mean loop lies in the band
+
+
+def test_points_in_polygon_compiled_equals_numpy_on_integer_grids() -> None:
+    """Random polygons with repeated and horizontal edges at integer heights, points on the same heights."""
+    from hbm_rating.corridor_hit import points_in_polygon, points_in_polygon_numpy
+
+    rng = np.random.default_rng(5)
+    for _ in range(100):
+        m = int(rng.integers(3, 40))
+        px, py = rng.normal(size=m), rng.integers(-3, 4, size=m).astype(float)
+        x, y = rng.normal(size=400), rng.integers(-4, 5, size=400).astype(float)
+        x[:m], y[:m] = px, py
+        np.testing.assert_array_equal(points_in_polygon(x, y, px, py), points_in_polygon_numpy(x, y, px, py))
