@@ -6,7 +6,9 @@ The search is exact over all sample pairs: for each lag L (window length L*dt) t
 maximum of the cumulative-integral difference I[i+L] - I[i] (HIC is increasing in the integral for a fixed
 length); the lags are searched in cache-sized blocks of a (lags x starts) array, O(n * W/dt) in numpy. Starts
 that provably cannot hold the maximum (a bound from the window's peak acceleration against the best window of the
-full length) are left out first, which leaves the same value and window.
+full length) are left out first, which leaves the same value and window. With numba (jit.py) the per-lag maxima
+come from a compiled loop over starts and lags instead of the blocks: the same differences, the same first best
+start per lag, so the same value and window.
 """
 
 from __future__ import annotations
@@ -18,6 +20,7 @@ import numpy as np
 
 from .data import limits
 from .errors import InvalidParameterError, InvalidSignalError
+from .jit import compiled
 from .results import HicResult, PeakResult
 from .signals import check_signal, check_time, cumulative_integral
 
@@ -132,13 +135,27 @@ def _candidate_starts(a: np.ndarray, cum: np.ndarray, dt: float, w: int) -> tupl
 def _lag_search(cum: np.ndarray, dt: float, w: int) -> tuple[float, int, int]:
     """Exhaustive HIC search over every start of `cum` (cumulative integral, g*s) and every lag 1..w samples:
     (value, start index, lag in samples); the first best start per lag and the shortest lag of the best value,
-    as a scan over starts and lags would find them. Lags are taken a few at a time so a block stays in cache."""
+    as a scan over starts and lags would find them."""
     n = cum.size
     w = min(w, n - 1)
+    kernel = compiled(_lag_maxima_kernel)
+    di, starts = _lag_maxima(cum, w) if kernel is None else kernel(cum, w)
+    lags = np.arange(1, w + 1)
+    lengths = lags * dt
+    with np.errstate(invalid="ignore"):
+        vals = np.where(di > 0.0, lengths * (np.maximum(di, 0.0) / lengths) ** 2.5, 0.0)
+    k = int(np.argmax(vals))  # the shortest lag of the highest value
+    best = float(vals[k])
+    return (best, int(starts[k]), int(lags[k])) if best > 0.0 else (0.0, 0, 0)
+
+
+def _lag_maxima(cum: np.ndarray, w: int) -> tuple[np.ndarray, np.ndarray]:
+    """(max_i cum[i + L] - cum[i], its first i) for every lag L = 1..w (w <= cum.size - 1), in numpy: lags are
+    taken a few at a time so a block of the (lags x starts) array stays in cache."""
+    n = cum.size
     # d[L-1, i] = cum[i + L] - cum[i] for lags L = 1..w; starts past the end (i + L > n - 1) get -inf.
     padded = np.concatenate((cum, np.full(w, -np.inf)))
     shifted = np.lib.stride_tricks.sliding_window_view(padded, n)
-    lags = np.arange(1, w + 1)
     starts = np.empty(w, dtype=np.intp)
     di = np.empty(w)
     rows = max(1, HIC_BLOCK_VALUES // n)
@@ -147,9 +164,21 @@ def _lag_search(cum: np.ndarray, dt: float, w: int) -> tuple[float, int, int]:
         best_i = np.argmax(d, axis=1)  # first best start per lag, as a scan over i would find it
         starts[k0 : k0 + best_i.size] = best_i
         di[k0 : k0 + best_i.size] = d[np.arange(best_i.size), best_i]
-    lengths = lags * dt
-    with np.errstate(invalid="ignore"):
-        vals = np.where(di > 0.0, lengths * (np.maximum(di, 0.0) / lengths) ** 2.5, 0.0)
-    k = int(np.argmax(vals))  # the shortest lag of the highest value
-    best = float(vals[k])
-    return (best, int(starts[k]), int(lags[k])) if best > 0.0 else (0.0, 0, 0)
+    return di, starts
+
+
+def _lag_maxima_kernel(cum: np.ndarray, w: int) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`_lag_maxima` as a loop over starts i with the lags inside (compiled by numba: the inner loop over L
+    is a vector operation); a strictly greater difference replaces the best, so each lag keeps its first best
+    start."""
+    n = cum.size
+    di = np.full(w, -np.inf)
+    starts = np.zeros(w, dtype=np.intp)
+    for i in range(n - 1):
+        ci = cum[i]
+        for j in range(min(w, n - 1 - i)):  # lag j + 1
+            d = cum[i + 1 + j] - ci
+            better = d > di[j]
+            di[j] = d if better else di[j]
+            starts[j] = i if better else starts[j]
+    return di, starts

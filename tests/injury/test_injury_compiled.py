@@ -1,6 +1,7 @@
 """The compiled (numba) kernels of hbm_injury against their numpy/scipy forms, on channels of real simulated runs:
-the batched CFC filter bit for bit against cfc_filter, and evaluate() with numba against evaluate() without it
-(HBM_INJURY_NO_NUMBA), compared by repr (every float exactly, NaN too)."""
+the batched CFC filter bit for bit against cfc_filter, the HIC per-lag maxima against the numpy blocks, and
+evaluate() / hic() with numba against themselves without it (HBM_INJURY_NO_NUMBA), compared by repr (every float
+exactly, NaN too)."""
 
 from __future__ import annotations
 
@@ -9,8 +10,10 @@ from collections.abc import Iterator
 import numpy as np
 import pytest
 
-from hbm_injury import CRITERIA, InvalidParameterError, InvalidSignalError, cfc_filter, evaluate, jit
+from hbm_injury import CRITERIA, InvalidParameterError, InvalidSignalError, cfc_filter, evaluate, head, hic, jit
 from hbm_injury.cfc_filter import _rows_kernel, cfc_filter_rows
+from hbm_injury.registry import HEAD_AC
+from hbm_injury.signals import cumulative_integral, resultant, to_g
 
 # Load cases of hbm_sim (frontal thorax impact, side impact with rib channels, frontal sled with head/neck loads),
 # shortened where the full case is long: real channels, not synthetic pulses.
@@ -104,3 +107,52 @@ def test_evaluate_with_and_without_numba(runs: list[tuple[str, dict[str, np.ndar
     assert fast == plain
     ok = [r.count("status='ok'") for r in fast]
     assert ok[0] >= 25 and ok[1] >= 25 and ok[2] >= 4 and fast[3].count("status='invalid'") == 3
+
+
+def _lag_cases(runs: list[tuple[str, dict[str, np.ndarray], float]]) -> list[tuple[np.ndarray, int]]:
+    """Cumulative integrals (g*s) of real resultant head accelerations (CFC 1000) with the HIC15/HIC36 lags,
+    and of pulses with many tied differences (flat tops, zeros, a negative stretch)."""
+    out = []
+    for _, ch, fs in runs:
+        a = to_g(resultant([cfc_filter(ch[c], fs, 1000) for c in HEAD_AC]))
+        for window_s in (0.015, 0.036):
+            out.append((cumulative_integral(a, 1.0 / fs), int(window_s * fs)))
+    flat = np.zeros(400)
+    flat[50:150] = 40.0
+    flat[250:350] = 40.0  # two equal plateaus: every lag up to 100 has ties between them
+    flat[360:380] = -5.0
+    out += [(cumulative_integral(flat, 1e-4), 150), (cumulative_integral(flat, 1e-4), 399), (np.zeros(10), 9)]
+    return out
+
+
+def test_hic_lag_maxima_compiled_equal_numpy(runs: list[tuple[str, dict[str, np.ndarray], float]]) -> None:
+    pytest.importorskip("numba")
+    jit.forget()
+    kernel = jit.compiled(head._lag_maxima_kernel)
+    assert kernel is not None
+    for cum, w in _lag_cases(runs):
+        ref_d, ref_i = head._lag_maxima(cum, w)
+        got_d, got_i = kernel(cum, w)
+        np.testing.assert_array_equal(got_d, ref_d)
+        np.testing.assert_array_equal(got_i, ref_i)
+        plain_d, plain_i = head._lag_maxima_kernel(cum[:200], min(w, 60))  # the kernel's source as Python
+        ref_d, ref_i = head._lag_maxima(cum[:200], min(w, 60))
+        np.testing.assert_array_equal(plain_d, ref_d)
+        np.testing.assert_array_equal(plain_i, ref_i)
+
+
+def test_hic_with_and_without_numba(runs: list[tuple[str, dict[str, np.ndarray], float]],
+                                    monkeypatch: pytest.MonkeyPatch) -> None:
+    cases = _lag_cases(runs)
+    t = [np.arange(cum.size) * 1e-4 for cum, _ in cases]
+    accel = [np.diff(cum, prepend=0.0) for cum, _ in cases]  # any signal will do: compare the two forms
+    jit.forget()
+    fast = [hic(ti, a, 0.036) for ti, a in zip(t, accel, strict=True)]
+    monkeypatch.setenv(jit.NO_NUMBA_ENV, "1")
+    jit.forget()
+    try:
+        plain = [hic(ti, a, 0.036) for ti, a in zip(t, accel, strict=True)]
+    finally:
+        monkeypatch.delenv(jit.NO_NUMBA_ENV)
+        jit.forget()
+    assert fast == plain
