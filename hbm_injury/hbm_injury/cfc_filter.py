@@ -157,8 +157,8 @@ def _rows_kernel(x: np.ndarray, coef: np.ndarray, npad: int) -> np.ndarray:
 
     The padded record is stored time-major (ext[k, r]), so the inner loop over rows is a vector operation. Each
     step is scipy lfilter's transposed direct form II for a0 = 1: y = z0 + b0 x; z0 = z1 + x b1 - y a1;
-    z1 = x b2 - y a2, starting from zi * (first sample). The backward pass is the same loop over the
-    time-reversed forward output.
+    z1 = x b2 - y a2, starting from zi * (first sample); the backward pass runs the same step from the last sample
+    down over the forward output.
     """
     rows, n = x.shape
     m = n + 2 * npad
@@ -174,20 +174,20 @@ def _rows_kernel(x: np.ndarray, coef: np.ndarray, npad: int) -> np.ndarray:
             ext[npad + n + k, r] = 2.0 * x[r, n - 1] - x[r, n - 2 - k]
     b0, b1, b2 = coef[0].copy(), coef[1].copy(), coef[2].copy()
     a1, a2 = coef[3].copy(), coef[4].copy()
-    for p in range(2):
-        z0 = coef[5] * ext[0]
-        z1 = coef[6] * ext[0]
-        for k in range(m):
+    for step in (1, -1):  # forward pass, then the backward pass over its output
+        k = 0 if step == 1 else m - 1
+        z0 = coef[5] * ext[k]
+        z1 = coef[6] * ext[k]
+        for _ in range(m):
             for r in range(rows):
                 xn = ext[k, r]
                 yn = z0[r] + b0[r] * xn
                 z0[r] = z1[r] + xn * b1[r] - yn * a1[r]
                 z1[r] = xn * b2[r] - yn * a2[r]
                 ext[k, r] = yn
-        if p == 0:
-            ext = ext[::-1].copy()  # the backward pass runs forward over the reversed record
+            k += step
     out = np.empty((rows, n))
     for k in range(n):
         for r in range(rows):
-            out[r, k] = ext[m - 1 - npad - k, r]  # ext is time-reversed after the backward pass
+            out[r, k] = ext[npad + k, r]
     return out

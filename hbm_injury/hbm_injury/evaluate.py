@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterable, Mapping
+from functools import lru_cache
 from typing import Any, TypedDict
 
 import numpy as np
@@ -12,7 +13,7 @@ from .data import subject_params as load_subject_params
 from .errors import InjuryError, InvalidParameterError, InvalidSignalError
 from .registry import CRITERIA, EvalContext, MissingParameter, criterion
 from .results import INVALID, NOT_COMPUTABLE, CriterionResult, InjuryReport
-from .signals import time_vector, uniform_time
+from .signals import UniformTime, time_vector, uniform_time
 
 __all__ = ["evaluate", "MIN_SAMPLES"]
 
@@ -54,6 +55,13 @@ def _all_finite(arrays: Mapping[str, np.ndarray]) -> dict[str, bool]:
     return {code: bool(np.isfinite(a).all()) for code, a in arrays.items()}
 
 
+@lru_cache(maxsize=16)
+def _run_time(n: int, sample_rate_hz: float) -> UniformTime:
+    """The checked time vector (s) of n samples at sample_rate_hz (Hz) from 0 s, made once per length and rate
+    (read-only, so every run of that shape shares it)."""
+    return uniform_time(time_vector(n, sample_rate_hz))
+
+
 def evaluate(channels: Mapping[str, Any], sample_rate_hz: float, subject_id: str, *,
              case_id: str | None = None, subject_params: Mapping[str, Any] | None = None,
              criteria: Iterable[str] | None = None) -> InjuryReport:
@@ -73,9 +81,8 @@ def evaluate(channels: Mapping[str, Any], sample_rate_hz: float, subject_id: str
             else:
                 params[key] = value
     specs = CRITERIA if criteria is None else tuple(criterion(name) for name in criteria)
-    finite = _all_finite(arrays)
-    ctx = EvalContext(arrays, float(sample_rate_hz), uniform_time(time_vector(n, float(sample_rate_hz))), subject_id,
-                      params)
+    finite = _all_finite({c: arrays[c] for spec in specs for c in spec.channels if c in arrays})  # channels in use
+    ctx = EvalContext(arrays, float(sample_rate_hz), _run_time(n, float(sample_rate_hz)), subject_id, params)
     # every runnable criterion's channels, one 2-D filter call per CFC class
     ctx.prefilter([pair for spec in specs if all(finite.get(c, False) for c in spec.channels)
                    for pair in spec.cfc.items()])

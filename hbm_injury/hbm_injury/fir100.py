@@ -10,7 +10,7 @@ applied with its delay removed (zero phase). Returns the filtered signal on the 
 from __future__ import annotations
 
 import math
-from functools import cache
+from functools import cache, lru_cache
 
 import numpy as np
 from scipy.signal import freqz, remez
@@ -24,6 +24,12 @@ __all__ = ["fir100_spec", "fir100_coefficients", "fir100_response_db", "fir100_f
 
 def fir100_spec() -> dict[str, float]:
     """The numeric FIR100 parameters of data/fir100.yaml (Hz, dB, counts)."""
+    return dict(_spec())
+
+
+@cache
+def _spec() -> dict[str, float]:
+    """fir100_spec, read once (like the taps designed from it); callers must not modify it."""
     doc = require(load_yaml("fir100.yaml"), "fir100", "fir100.yaml")
     keys = ("prefilter_cfc", "subsample_rate_hz", "passband_hz", "stopband_hz", "passband_ripple_db",
             "stopband_gain_db", "cutoff_hz", "bias_samples")
@@ -57,7 +63,7 @@ def _meets(taps: np.ndarray, s: dict[str, float]) -> bool:
 def fir100_coefficients() -> np.ndarray:
     """Taps of the FIR100 low-pass at 1600 Hz: the shortest odd-length Parks-McClellan (equiripple) design that
     meets data/fir100.yaml (peak-to-peak passband ripple and stopband gain); symmetric, linear phase."""
-    s = fir100_spec()
+    s = _spec()
     fs = s["subsample_rate_hz"]
     r = 10.0 ** (s["passband_ripple_db"] / 20.0)
     dp = (r - 1.0) / (r + 1.0)  # passband deviation whose peak-to-peak ripple is the specified dB value
@@ -80,7 +86,7 @@ def fir100_filter(signal: np.ndarray, sample_rate_hz: float, *,
     Returns (time_s, filtered) on the 1600 Hz grid t = k/1600 s inside the record. Raises InvalidSignalError for
     NaN/Inf, non-1-D or too short input, InvalidParameterError for a rate below 1600 Hz."""
     x = _check(signal, sample_rate_hz)
-    pre = cfc_filter(x, float(sample_rate_hz), fir100_spec()["prefilter_cfc"])  # raises on NaN/Inf, < 3 samples
+    pre = cfc_filter(x, float(sample_rate_hz), _spec()["prefilter_cfc"])  # raises on NaN/Inf, < 3 samples
     return fir100_after_prefilter(pre, sample_rate_hz, remove_bias=remove_bias)
 
 
@@ -89,19 +95,32 @@ def fir100_after_prefilter(prefiltered: np.ndarray, sample_rate_hz: float, *,
     """Steps 2-4 of FIR100 on a signal already CFC 180 filtered at `sample_rate_hz` (step 1): 1600 Hz grid, bias,
     FIR. Same result as fir100_filter on the unfiltered signal."""
     pre = _check(prefiltered, sample_rate_hz)
-    s = fir100_spec()
-    fs = s["subsample_rate_hz"]
-    t_end = (pre.size - 1) / float(sample_rate_hz)
-    t = np.arange(int(math.floor(t_end * fs + 1e-9)) + 1) / fs
+    s = _spec()
+    t, t_in = _grids(pre.size, float(sample_rate_hz))
     if t.size < 2:
-        raise InvalidSignalError(f"signal of {t_end * 1000:.3f} ms is too short for the {fs:g} Hz FIR100 grid")
+        t_end = (pre.size - 1) / float(sample_rate_hz)
+        raise InvalidSignalError(
+            f"signal of {t_end * 1000:.3f} ms is too short for the {s['subsample_rate_hz']:g} Hz FIR100 grid")
     taps = fir100_coefficients()
     half = (taps.size - 1) // 2
-    y = np.interp(t, np.arange(pre.size) / float(sample_rate_hz), pre)
+    y = np.interp(t, t_in, pre)
     if remove_bias:
         y = y - y[: max(1, int(s["bias_samples"]))].mean()
     ext = np.concatenate((np.full(half, y[0]), y, np.full(half, y[-1])))
-    return t, np.convolve(ext, taps, mode="valid")
+    return t.copy(), np.convolve(ext, taps, mode="valid")
+
+
+@lru_cache(maxsize=16)
+def _grids(n: int, sample_rate_hz: float) -> tuple[np.ndarray, np.ndarray]:
+    """(the 1600 Hz grid t = k/1600 s inside a record of n samples, the record's own sample times) in s, made once
+    per length and rate (read-only)."""
+    fs = _spec()["subsample_rate_hz"]
+    t_end = (n - 1) / sample_rate_hz
+    t = np.arange(int(math.floor(t_end * fs + 1e-9)) + 1) / fs
+    t_in = np.arange(n) / sample_rate_hz
+    t.flags.writeable = False
+    t_in.flags.writeable = False
+    return t, t_in
 
 
 def _check(signal: np.ndarray, sample_rate_hz: float) -> np.ndarray:
@@ -112,7 +131,7 @@ def _check(signal: np.ndarray, sample_rate_hz: float) -> np.ndarray:
         raise InvalidSignalError("signal contains NaN or Inf samples")
     if not (isinstance(sample_rate_hz, (int, float)) and math.isfinite(sample_rate_hz) and sample_rate_hz > 0):
         raise InvalidParameterError(f"sample_rate_hz must be a finite number > 0, got {sample_rate_hz!r}")
-    fs = fir100_spec()["subsample_rate_hz"]
+    fs = _spec()["subsample_rate_hz"]
     if sample_rate_hz < fs:
         raise InvalidParameterError(f"sample_rate_hz must be >= the FIR100 rate {fs:g} Hz, got {sample_rate_hz!r}")
     return x

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, TypeVar, cast
 
 import numpy as np
 
@@ -21,6 +21,8 @@ from .signals import resultant, to_g
 
 __all__ = ["CriterionSpec", "EvalContext", "CRITERIA", "channel_cfc_classes", "criterion", "criteria_names",
            "MissingParameter"]
+
+T = TypeVar("T")
 
 HEAD_AC = ("11HEAD0000HBACX0", "11HEAD0000HBACY0", "11HEAD0000HBACZ0")
 HEAD_AV = ("11HEAD0000HBAVX0", "11HEAD0000HBAVY0", "11HEAD0000HBAVZ0")
@@ -48,6 +50,7 @@ CFC_NIC = 180           # engineering choice for T1/head x accelerations of NIC,
 CFC_PELVIS_ACCEL = 1000  # J211-1 App. E: pelvis acceleration CFC 1000
 CFC_FORCE = 600         # J211-1 App. E: femur / pubic force CFC 600
 CFC_FIR100_PRE = int(fir100_spec()["prefilter_cfc"])  # FMVSS 214 FIR100 step 1 (CFC 180, data/fir100.yaml)
+FIR100_RATE_HZ = float(fir100_spec()["subsample_rate_hz"])  # FIR100 step 2 grid (1600 Hz, data/fir100.yaml)
 
 
 # Age range of the cadaver data behind the age-dependent thorax curves: Kent et al. 2003 used subjects aged
@@ -70,6 +73,7 @@ class EvalContext:
     subject_id: str
     params: Mapping[str, Any]
     _cache: dict[tuple[str, int], np.ndarray] = field(default_factory=dict)
+    _shared: dict[str, Any] = field(default_factory=dict)
 
     def filtered(self, code: str, cfc: int) -> np.ndarray:
         """Channel `code` (SI) filtered with CFC `cfc`, computed once per run."""
@@ -86,6 +90,14 @@ class EvalContext:
             rows = cfc_filter_rows(np.stack([self.channels[code] for code, _ in todo]), self.sample_rate_hz,
                                    [cfc for _, cfc in todo])
             self._cache.update(zip(todo, rows, strict=True))
+
+    def shared(self, key: str, make: Callable[[EvalContext], T]) -> T:
+        """make(self), computed once per run under `key`: what several criteria derive alike (the head resultant
+        of HIC15, HIC36 and head_3ms; the TTI signals of TTI and TTI_pmhs). An exception is not kept: the next
+        criterion that asks meets it again."""
+        if key not in self._shared:
+            self._shared[key] = make(self)
+        return cast(T, self._shared[key])
 
     def fir100(self, code: str) -> np.ndarray:
         """Channel `code` (SI) FIR100-filtered (FMVSS 214, data/fir100.yaml) on its 1600 Hz grid, computed once."""
@@ -133,7 +145,9 @@ def _lim(**pairs: float | None) -> dict[str, float]:
 
 
 def _head_res_g(ctx: EvalContext) -> np.ndarray:
-    return to_g(resultant([ctx.filtered(c, CFC_HEAD_ACCEL) for c in HEAD_AC]))
+    """Resultant head CG acceleration (g) of the CFC 1000 channels, once per run."""
+    return ctx.shared("head_resultant_g", lambda c: to_g(resultant([c.filtered(code, CFC_HEAD_ACCEL)
+                                                                     for code in HEAD_AC])))
 
 
 def _hic(window_s: float, limit_key: str, curve: str) -> Callable[[EvalContext], dict[str, Any]]:
@@ -220,8 +234,12 @@ def _chest_3ms(ctx: EvalContext) -> dict[str, Any]:
 
 
 def _tti_signals(ctx: EvalContext) -> tuple[str, np.ndarray, np.ndarray]:
-    """(struck side, FIR100 struck-side upper and lower rib y (2, n) g, FIR100 T12 y g); the struck side is the
-    one the spine is pushed away from (lateral.struck_side on the filtered T12 y acceleration)."""
+    """(struck side, FIR100 struck-side upper and lower rib y (2, n) g, FIR100 T12 y g), once per run; the struck
+    side is the one the spine is pushed away from (lateral.struck_side on the filtered T12 y acceleration)."""
+    return ctx.shared("tti_signals", _make_tti_signals)
+
+
+def _make_tti_signals(ctx: EvalContext) -> tuple[str, np.ndarray, np.ndarray]:
     t12 = to_g(ctx.fir100(T12_AY))
     side = struck_side(t12)
     ribs = np.vstack([to_g(ctx.fir100(code)) for code in RIB_AY[side]])
@@ -230,9 +248,8 @@ def _tti_signals(ctx: EvalContext) -> tuple[str, np.ndarray, np.ndarray]:
 
 def _tti(ctx: EvalContext) -> dict[str, Any]:
     side, ribs, t12 = _tti_signals(ctx)
-    t = np.arange(t12.size) / float(fir100_spec()["subsample_rate_hz"])
     j, i = np.unravel_index(int(np.argmax(np.abs(ribs))), ribs.shape)
-    return dict(value=thorax.tti_d(ribs, t12), time=float(t[i]),
+    return dict(value=thorax.tti_d(ribs, t12), time=float(i / FIR100_RATE_HZ),
                 limits=_lim(tti_4door_g=limits()["tti_fmvss214_4door_g"]["value"],
                             tti_2door_g=limits()["tti_fmvss214_2door_g"]["value"]),
                 risk_curve=f"no TTI risk curve in data/risk_curves.yaml (none found); struck side {side}, "

@@ -107,9 +107,15 @@ def derivative_5pt(x: np.ndarray, dt: float) -> np.ndarray:
     """Five-point derivative V(t) = [8(D(t+1)-D(t-1)) - (D(t+2)-D(t-2))] / (12 dt) of ECE R94 / SAE J1727
     (VC calculation); the two samples at each end use second-order (one-sided at the ends) differences."""
     d = np.asarray(x, dtype=float)
-    v = np.gradient(d, dt, edge_order=2) if d.size >= 3 else np.gradient(d, dt)
-    if d.size >= 5:
-        v[2:-2] = (8.0 * (d[3:-1] - d[1:-3]) - (d[4:] - d[:-4])) / (12.0 * dt)
+    if d.ndim != 1 or d.size < 5:
+        return np.gradient(d, dt, edge_order=2) if d.size >= 3 else np.gradient(d, dt)
+    v = np.empty(d.size)
+    v[2:-2] = (8.0 * (d[3:-1] - d[1:-3]) - (d[4:] - d[:-4])) / (12.0 * dt)
+    # the four end samples as np.gradient(d, dt, edge_order=2) gives them (its expressions, in its order)
+    v[1] = (d[2] - d[0]) / (2.0 * dt)
+    v[-2] = (d[-1] - d[-3]) / (2.0 * dt)
+    v[0] = -1.5 / dt * d[0] + 2.0 / dt * d[1] + -0.5 / dt * d[2]
+    v[-1] = 0.5 / dt * d[-3] + -2.0 / dt * d[-2] + 1.5 / dt * d[-1]
     return v
 
 

@@ -49,6 +49,23 @@ def test_signal_helpers() -> None:
         time_vector(3, 0.0)
 
 
+def test_derivative_5pt_ends_are_numpy_gradient_edge_order_2() -> None:
+    """The two samples at each end are np.gradient(edge_order=2)'s (bit for bit), the rest the 5-point formula; a
+    cubic is differentiated exactly by both (to rounding)."""
+    rng = np.random.default_rng(11)
+    for n in (2, 3, 4, 5, 6, 40):
+        for dt in (1e-4, 0.1, 0.37):
+            x = rng.normal(size=n) * 10.0 ** rng.uniform(-6, 6)
+            v = hi.derivative_5pt(x, dt)
+            g = np.gradient(x, dt, edge_order=2) if n >= 3 else np.gradient(x, dt)
+            ends = [0, 1, n - 2, n - 1] if n >= 5 else list(range(n))
+            np.testing.assert_array_equal(v[ends], g[ends])
+            if n >= 5:
+                np.testing.assert_array_equal(v[2:-2], (8.0 * (x[3:-1] - x[1:-3]) - (x[4:] - x[:-4])) / (12.0 * dt))
+    t = np.linspace(0.0, 1.0, 21)
+    np.testing.assert_allclose(hi.derivative_5pt(t**3 - t, 0.05)[2:-2], 3 * t[2:-2] ** 2 - 1, atol=1e-12)
+
+
 def test_curve_label() -> None:
     assert curve_label("hic15_ais3_nhtsa").startswith("hic15_ais3_nhtsa: NHTSA 1999")
     with pytest.raises(InvalidParameterError, match="unknown risk curve"):
