@@ -1,7 +1,7 @@
 """Benchmark of hbm_bags: prints JSON.
 
 - ``write``: BagWriter throughput (MB/s of CDR, messages/s) for synthetic 10 kHz data, 90 channels,
-  10 ms ChannelBlocks (74.6 kB each), pre-serialized, lz4 chunks of 1 MiB (the default);
+  10 ms ChannelBlocks (74.6 kB each), pre-serialized, uncompressed chunks of 1 MiB (the default);
 - ``recorder_rss``: peak resident memory (VmHWM) of a fresh process recording a 0.15 s and a 2 s run
   through the recorder core (RunRecorder.on_message, the path the node's raw callbacks take), and of
   the recorder node over DDS (subprocess ``recorder_node``) with the blocks published at real time

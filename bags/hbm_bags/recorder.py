@@ -123,7 +123,7 @@ class RunRecorder:
         node_name: str = "hbm_recorder",
         qos_for: Callable[[str], Sequence[Mapping[str, Any]]] | None = None,
         topic_types: Mapping[str, str] | None = None,
-        compression: str = "lz4",
+        compression: str = "none",
         chunk_size: int = 1 << 20,
         flush_interval_s: float | None = 1.0,
         run_id: str | None = None,

@@ -66,7 +66,7 @@ class RecorderNode(Node):
         super().__init__(node_name, context=context, **node_kwargs)
         self.declare_parameter("bag_path", "")
         self.declare_parameter("run_id", "")
-        self.declare_parameter("compression", "lz4")
+        self.declare_parameter("compression", "none")
         self.declare_parameter("chunk_size", 1 << 20)
         self.declare_parameter("stop_on_complete", False)
         # s: more than three Fast DDS heartbeat periods (3 s each, see hbm_topics.MISSING_GRACE_S), the repair

@@ -89,7 +89,7 @@ def encode_run_status(fields: Mapping[str, Any], stamp_ns: int) -> bytes:
 
 def write_run_bag(result: Any, bag_dir: str | Path, *, run_id: str | None = None, block_samples: int = 100,
                   overrides: Mapping[str, Any] | None = None, source_node: str = "sim_offline",
-                  compression: str = "lz4") -> Path:
+                  compression: str = "none") -> Path:
     """Write ``result`` (attributes time_s, channels, units, sample_rate_hz, case_id, subject_id,
     model_hash, state, reason, metadata) as a bag at ``bag_dir``; returns the bag directory."""
     import yaml

@@ -1,12 +1,14 @@
-"""Write a rosbag2 bag directory (``metadata.yaml`` + one chunked, compressed ``.mcap``) from CDR bytes.
+"""Write a rosbag2 bag directory (``metadata.yaml`` + one chunked ``.mcap``) from CDR bytes.
 
 The MCAP file follows the ``ros2`` profile: schema encoding ``ros2msg`` (complete definition text,
 see :mod:`hbm_bags.msgdefs`), message encoding ``cdr``, channel metadata ``offered_qos_profiles``
 (YAML) and ``topic_type_hash`` (RIHS01) as rosbag2's MCAP storage plugin writes them, plus the
 ``rosbag2`` metadata record holding the serialized metadata.yaml (https://mcap.dev/spec/registry).
 
-Crash safety: messages go into chunks of ``chunk_size`` bytes (lz4 by default: the float64 samples
-compress about as well in zstd, 3 % smaller, but decompress 8x slower; zstd and none on request); each
+Crash safety: messages go into chunks of ``chunk_size`` bytes, uncompressed by default: the simulated
+float64 samples hardly compress (a 150 ms Lebarbe 6.7 run: 958 kB uncompressed, 840 kB lz4, 811 kB zstd),
+and decompressing the lz4 chunk cost 0.7-0.8 ms of a 1.6-2.5 ms bag read (best of 300 calls; the chunk CRC is
+checked either way); lz4 and zstd on request. Each
 finished chunk and its message index are written to the file with unbuffered ``os.write`` calls,
 so a killed process leaves every finished chunk on disk (see :mod:`hbm_bags.recover`). A chunk is
 also closed when it is older than ``flush_interval_s``. Memory stays at about one chunk.
@@ -114,7 +116,7 @@ class BagWriter:
         self,
         bag_dir: str | Path,
         *,
-        compression: str = "lz4",
+        compression: str = "none",
         chunk_size: int = 1 << 20,
         flush_interval_s: float | None = 1.0,
         record_versions: bool = True,
