@@ -22,15 +22,15 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-from numpy.typing import ArrayLike
+from numpy.typing import ArrayLike, NDArray
 
 from .errors import ParameterError, SignalError
 from .iso18571 import corridor_score
-from .lagged_sums import lagged_sums, preferred_order
+from .lagged_sums import lagged_sums, preferred_lag_order
 from .parameters import parameters_with_overrides
 from .signals import as_signal, check_same_length, check_uniform_time
 
-__all__ = ["CoraResult", "cora", "cora_parameters"]
+__all__ = ["CoraResult", "cora", "cora_parameters", "cora_validated"]
 
 
 @dataclass(frozen=True)
@@ -73,18 +73,26 @@ def cora(time_s: ArrayLike, reference: ArrayLike, comparison: ArrayLike, *,
     t = as_signal(time_s, "time_s", min_length=10)
     r = as_signal(reference, "reference", min_length=10)
     c = as_signal(comparison, "comparison", min_length=10)
-    n = check_same_length(time_s=t, reference=r, comparison=c)
+    check_same_length(time_s=t, reference=r, comparison=c)
     check_uniform_time(t)
+    return cora_validated(r, c, p)
+
+
+def cora_validated(r: NDArray[np.float64], c: NDArray[np.float64], p: Mapping[str, Any]) -> CoraResult:
+    """:func:`cora` of signals validated by the caller: reference ``r`` and comparison ``c`` finite 1-D float64
+    arrays of one length >= 10 on a uniform time vector, ``p`` from :func:`cora_parameters`."""
+    n = r.size
     corridor = corridor_score(r, c, inner=float(p["inner_corridor_width"]),
                               outer=float(p["outer_corridor_width"]), exponent=float(p["corridor_exponent"]))
     d_min, d_max = float(p["min_phase_shift"]) * n, float(p["max_phase_shift"]) * n
-    s = lagged_sums(r, c, int(math.floor(d_max)))
+    max_lag = int(math.floor(d_max))
+    s = lagged_sums(r, c, max_lag)
     with np.errstate(invalid="ignore", divide="ignore"):
         k = s.sxy / np.sqrt(s.sxx * s.syy)
     k = np.where((s.sxx > 0) & (s.syy > 0), k, -np.inf)
     if not np.isfinite(k).any():
         raise SignalError("reference/comparison: zero energy over every shifted window, cross-correlation undefined")
-    order = preferred_order(s.lags)
+    order = preferred_lag_order(max_lag)
     best = int(order[int(np.argmax(k[order]))])
     lag = int(s.lags[best])
     if abs(lag) <= d_min:

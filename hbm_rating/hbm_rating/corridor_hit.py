@@ -10,11 +10,12 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .content_cache import cached_by_content
 from .errors import SignalError
 from .jit import compiled
 from .signals import as_signal, check_same_length
 
-__all__ = ["corridor_hit", "polygon_hit", "points_in_polygon", "band_polygon"]
+__all__ = ["corridor_hit", "polygon_hit", "points_in_polygon", "band_polygon", "cached_band_polygon"]
 
 
 def corridor_hit(time_s: ArrayLike, response: ArrayLike, corridor_time_s: ArrayLike, lower: ArrayLike,
@@ -127,6 +128,13 @@ def band_polygon(outer_x: ArrayLike, outer_y: ArrayLike, inner_x: ArrayLike,
     check_same_length(outer_x=ox, outer_y=oy)
     check_same_length(inner_x=ix, inner_y=iy)
     return np.concatenate((ox, ix[::-1])), np.concatenate((oy, iy[::-1]))
+
+
+@cached_by_content(maxsize=64)
+def cached_band_polygon(outer_x: NDArray[np.float64], outer_y: NDArray[np.float64], inner_x: NDArray[np.float64],
+                        inner_y: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """:func:`band_polygon` of four arrays, built once per content (a reference corridor is the same every run)."""
+    return band_polygon(outer_x, outer_y, inner_x, inner_y)
 
 
 def polygon_hit(x: ArrayLike, y: ArrayLike, polygon_x: ArrayLike, polygon_y: ArrayLike) -> float:

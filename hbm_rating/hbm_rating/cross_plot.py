@@ -16,11 +16,12 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .content_cache import cached_by_content
 from .errors import SignalError
 from .signals import as_signal, check_same_length
 
 __all__ = ["CrossPlotResult", "arc_length_resample", "truncate_unloading", "rate_cross_plot", "resample_cross_plot",
-           "rate_resampled"]
+           "rate_resampled", "cross_plot_means"]
 
 
 @dataclass(frozen=True)
@@ -76,9 +77,16 @@ def resample_cross_plot(ref_x: ArrayLike, ref_y: ArrayLike, cmp_x: ArrayLike, cm
     scale = (float(np.ptp(rx)), float(np.ptp(ry)))
     if not (scale[0] > 0 and scale[1] > 0):
         raise SignalError(f"ref_x/ref_y: the reference curve has no extent in one axis (ranges {scale})")
-    s, rxs, rys = arc_length_resample(rx, ry, n, scale=scale)
+    s, rxs, rys = _reference_resampled(rx, ry, n, scale)
     _, cxs, cys = arc_length_resample(cx, cy, n, scale=scale)
     return s, rxs, rys, cxs, cys
+
+
+@cached_by_content(maxsize=64)
+def _reference_resampled(x: NDArray[np.float64], y: NDArray[np.float64], n: int, scale: tuple[float, float]
+                         ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+    """:func:`arc_length_resample` of a reference loop, computed once per loop content (the same for every run)."""
+    return arc_length_resample(x, y, n, scale=scale)
 
 
 def rate_resampled(resampled: tuple[NDArray[np.float64], ...],
@@ -87,7 +95,11 @@ def rate_resampled(resampled: tuple[NDArray[np.float64], ...],
     """``method(s, ref, cmp)`` on each component of a :func:`resample_cross_plot` result, and the means."""
     s, rxs, rys, cxs, cys = resampled
     res_x = method(s, rxs, cxs)
-    res_y = method(s, rys, cys)
+    return cross_plot_means(res_x, method(s, rys, cys))
+
+
+def cross_plot_means(res_x: Any, res_y: Any) -> CrossPlotResult:
+    """The cross-plot result of the component results x(s), y(s): sub-scores and overall are their means."""
     sx, sy = res_x.sub_scores(), res_y.sub_scores()
     subs = {k: 0.5 * (sx[k] + sy[k]) for k in sx}
     return CrossPlotResult(x=res_x, y=res_y, sub_scores=subs, overall=0.5 * (res_x.overall + res_y.overall))

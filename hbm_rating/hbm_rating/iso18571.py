@@ -14,8 +14,9 @@ Four sub-scores in [0, 1] and their weighted sum (defaults and sources in ``data
   to 1, 3, 5, 7 points at the ends); eps_slope = sum|c' - r'| / sum|r'|, E_S = ((eps_S* - eps) / eps_S*)^k_S;
 - overall R = 0.4 Z + 0.2 E_P + 0.2 E_M + 0.2 E_S; grade excellent > 0.94, good > 0.80, fair > 0.58, poor.
 
-The phase search is one FFT cross-correlation with cumulative sums for the per-shift means and
-variances; the banded DTW is compiled (numba) when available, else vectorized row by row (see dtw.py).
+The phase search is one lag-restricted cross-correlation with cumulative sums for the per-shift means
+and variances (lagged_sums.py); the banded DTW and the smoothed derivative are compiled (numba) when
+available, else vectorized (see dtw.py, jit.py).
 """
 
 from __future__ import annotations
@@ -30,7 +31,8 @@ from numpy.typing import ArrayLike, NDArray
 
 from .dtw import dtw_path
 from .errors import ParameterError, SignalError
-from .lagged_sums import lagged_sums, preferred_order
+from .jit import compiled
+from .lagged_sums import lagged_sums, preferred_lag_order
 from .parameters import parameters_with_overrides
 from .signals import as_signal, check_same_length, check_uniform_time
 
@@ -43,6 +45,8 @@ __all__ = [
     "phase_shift",
     "dtw_warp",
     "smoothed_derivative",
+    "smoothed_derivative_numpy",
+    "iso18571_validated",
 ]
 
 MIN_SAMPLES = 10
@@ -124,7 +128,7 @@ def phase_shift(reference: NDArray[np.float64], comparison: NDArray[np.float64],
     rho = np.where((vx > 0) & (vy > 0), rho, -np.inf)
     if not np.isfinite(rho).any():
         raise SignalError("reference/comparison: constant over every shifted window, correlation undefined")
-    order = preferred_order(s.lags)
+    order = preferred_lag_order(max_lag)
     best = order[int(np.argmax(rho[order]))]
     return int(s.lags[best]), float(rho[best])
 
@@ -142,14 +146,45 @@ def smoothed_derivative(values: NDArray[np.float64], dt: float, points: int) -> 
     """np.gradient of ``values`` (step dt) smoothed by a centred ``points``-point moving average.
 
     The window shrinks symmetrically at the ends (1, 3, 5, ... points), so sample i averages
-    min(points//2, i, n-1-i) neighbours on each side.
+    min(points//2, i, n-1-i) neighbours on each side. Compiled when numba is available (the same
+    operations, bit-identical), else :func:`smoothed_derivative_numpy`.
     """
+    kernel = compiled(_smoothed_derivative_kernel)
+    if kernel is None or values.size < 2:
+        return smoothed_derivative_numpy(values, dt, points)
+    return kernel(np.ascontiguousarray(values, dtype=np.float64), float(dt), int(points))
+
+
+def smoothed_derivative_numpy(values: NDArray[np.float64], dt: float, points: int) -> NDArray[np.float64]:
+    """:func:`smoothed_derivative` with numpy: np.gradient, then the moving average from a cumulative sum."""
     d = np.gradient(values, dt)
     n = d.size
     half = np.minimum(np.minimum(np.arange(n), np.arange(n)[::-1]), points // 2)
     s = np.concatenate(([0.0], np.cumsum(d)))
     idx = np.arange(n)
     return (s[idx + half + 1] - s[idx - half]) / (2 * half + 1)
+
+
+def _smoothed_derivative_kernel(values: NDArray[np.float64], dt: float, points: int) -> NDArray[np.float64]:
+    """:func:`smoothed_derivative_numpy` sample by sample (compiled by numba): np.gradient's central
+    differences (f[i+1] - f[i-1]) / (2 dt) and one-sided ends, a sequential cumulative sum, the window means."""
+    n = values.size
+    d = np.empty(n)
+    d[0] = (values[1] - values[0]) / dt
+    two_dt = 2.0 * dt
+    for i in range(1, n - 1):
+        d[i] = (values[i + 1] - values[i - 1]) / two_dt
+    d[n - 1] = (values[n - 1] - values[n - 2]) / dt
+    s = np.empty(n + 1)
+    s[0] = 0.0
+    for i in range(n):
+        s[i + 1] = s[i] + d[i]
+    out = np.empty(n)
+    half_max = points // 2
+    for i in range(n):
+        half = min(i, n - 1 - i, half_max)
+        out[i] = (s[i + half + 1] - s[i - half]) / (2 * half + 1)
+    return out
 
 
 def _error_score(error: float, limit: float, exponent: float) -> float:
@@ -174,9 +209,16 @@ def iso18571(time_s: ArrayLike, reference: ArrayLike, comparison: ArrayLike, *,
     t = as_signal(time_s, "time_s", min_length=MIN_SAMPLES)
     r = as_signal(reference, "reference", min_length=MIN_SAMPLES)
     c = as_signal(comparison, "comparison", min_length=MIN_SAMPLES)
-    n = check_same_length(time_s=t, reference=r, comparison=c)
-    dt = check_uniform_time(t)
+    check_same_length(time_s=t, reference=r, comparison=c)
+    return iso18571_validated(check_uniform_time(t), r, c, p)
 
+
+def iso18571_validated(dt: float, r: NDArray[np.float64], c: NDArray[np.float64],
+                       p: Mapping[str, Any]) -> ISO18571Result:
+    """:func:`iso18571` of signals validated by the caller: reference ``r`` and comparison ``c`` finite 1-D
+    float64 arrays of one length >= MIN_SAMPLES, sampled every ``dt`` s (the step check_uniform_time gave),
+    ``p`` from :func:`iso18571_parameters`. For callers that rate several pairs on one time vector."""
+    n = r.size
     z = corridor_score(r, c, inner=float(p["inner_corridor_width"]), outer=float(p["outer_corridor_width"]),
                        exponent=float(p["corridor_exponent"]))
 

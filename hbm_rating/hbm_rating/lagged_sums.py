@@ -11,6 +11,7 @@ relative: BLAS sums in another order).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cache
 
 import numpy as np
 from numpy.typing import NDArray
@@ -18,7 +19,7 @@ from scipy.signal import correlate
 
 from .jit import compiled
 
-__all__ = ["LaggedSums", "lagged_sums", "lagged_sums_numpy", "preferred_order"]
+__all__ = ["LaggedSums", "lagged_sums", "lagged_sums_numpy", "preferred_order", "preferred_lag_order"]
 
 
 @dataclass(frozen=True)
@@ -119,3 +120,11 @@ def _lagged_sums_kernel(reference: NDArray[np.float64], comparison: NDArray[np.f
 def preferred_order(lags: NDArray[np.int64]) -> NDArray[np.intp]:
     """Indices of ``lags`` ordered 0, -1, 1, -2, 2, ...: argmax over this order breaks ties to small |lag|."""
     return np.argsort(np.abs(lags) * 2 + (lags > 0), kind="stable")
+
+
+@cache
+def preferred_lag_order(max_lag: int) -> NDArray[np.intp]:
+    """:func:`preferred_order` of the lags -max_lag..max_lag of :func:`lagged_sums`, once per max_lag (read-only)."""
+    order = preferred_order(np.arange(-max_lag, max_lag + 1))
+    order.flags.writeable = False
+    return order

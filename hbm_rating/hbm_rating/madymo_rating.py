@@ -24,7 +24,7 @@ from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from numpy.typing import ArrayLike
+from numpy.typing import ArrayLike, NDArray
 
 from .errors import ReferenceDataError, SignalError
 from .parameters import method_parameters
@@ -38,6 +38,7 @@ __all__ = [
     "peak_time_rating",
     "wifac",
     "madymo_rating",
+    "madymo_validated",
     "aggregate_scores",
 ]
 
@@ -89,8 +90,10 @@ def _extreme(values: np.ndarray, sign: float) -> int:
 
 def peak_value_rating(reference: ArrayLike, comparison: ArrayLike) -> float:
     """1 - relative error of the comparison's global peak against the reference's, floored at 0."""
-    f = as_signal(reference, "reference")
-    g = as_signal(comparison, "comparison")
+    return _peak_value(as_signal(reference, "reference"), as_signal(comparison, "comparison"))
+
+
+def _peak_value(f: NDArray[np.float64], g: NDArray[np.float64]) -> float:
     i_f = int(np.argmax(np.abs(f)))
     p_f = float(f[i_f])
     if p_f == 0.0:
@@ -106,6 +109,10 @@ def peak_time_rating(time_s: ArrayLike, reference: ArrayLike, comparison: ArrayL
     g = as_signal(comparison, "comparison")
     check_same_length(time_s=t, reference=f, comparison=g)
     check_uniform_time(t)
+    return _peak_time(t, f, g)
+
+
+def _peak_time(t: NDArray[np.float64], f: NDArray[np.float64], g: NDArray[np.float64]) -> float:
     i_f = int(np.argmax(np.abs(f)))
     if f[i_f] == 0.0:
         raise SignalError("reference: all zero, the peak time rating is undefined")
@@ -118,7 +125,10 @@ def wifac(reference: ArrayLike, comparison: ArrayLike, *, delta: float | None = 
     f = as_signal(reference, "reference")
     g = as_signal(comparison, "comparison")
     check_same_length(reference=f, comparison=g)
-    d = _delta() if delta is None else float(delta)
+    return _wifac(f, g, _delta() if delta is None else float(delta))
+
+
+def _wifac(f: NDArray[np.float64], g: NDArray[np.float64], d: float) -> float:
     f2, g2 = f * f, g * g
     w = np.maximum(f2, g2)
     crit = np.maximum(0.0, f * g) / np.maximum(d, w)
@@ -129,7 +139,16 @@ def madymo_rating(time_s: ArrayLike, reference: ArrayLike, comparison: ArrayLike
     """Peak value, peak time and WiFac of ``comparison`` against ``reference`` on uniform ``time_s`` (s)."""
     pv = peak_value_rating(reference, comparison)
     pt = peak_time_rating(time_s, reference, comparison)
-    wf = wifac(reference, comparison)
+    return _result(pv, pt, wifac(reference, comparison))
+
+
+def madymo_validated(t: NDArray[np.float64], r: NDArray[np.float64], c: NDArray[np.float64]) -> MadymoResult:
+    """:func:`madymo_rating` of signals validated by the caller: time ``t`` uniform and increasing, reference
+    ``r`` and comparison ``c``, all finite 1-D float64 arrays of one length >= 2."""
+    return _result(_peak_value(r, c), _peak_time(t, r, c), _wifac(r, c, _delta()))
+
+
+def _result(pv: float, pt: float, wf: float) -> MadymoResult:
     overall = (pv + pt + wf) / 3.0
     return MadymoResult(peak_value=pv, peak_time=pt, wifac=wf, overall=overall, band=madymo_band(overall))
 

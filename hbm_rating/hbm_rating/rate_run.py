@@ -25,8 +25,8 @@ from numpy.typing import ArrayLike, NDArray
 from hbm_injury import cfc_filter
 from hbm_injury.errors import InjuryError
 
-from .cora import cora
-from .corridor_hit import band_polygon, bounds_on_common_times, corridor_hit, polygon_hit
+from .cora import CoraResult, cora_parameters, cora_validated
+from .corridor_hit import bounds_on_common_times, cached_band_polygon, corridor_hit, points_in_polygon
 from .corridors import (
     AxisSpec,
     CorridorEntry,
@@ -38,16 +38,16 @@ from .corridors import (
 from .cross_plot import (
     CrossPlotResult,
     arc_length_resample,
-    rate_resampled,
+    cross_plot_means,
     resample_cross_plot,
     truncate_unloading,
 )
 from .errors import RatingError, SignalError, UnknownReferenceError
-from .iso18571 import iso18571, iso_grade
-from .madymo_rating import madymo_band, madymo_rating
+from .iso18571 import ISO18571Result, iso18571_parameters, iso18571_validated, iso_grade
+from .madymo_rating import MadymoResult, madymo_band, madymo_validated
 from .report import MADYMO_METHODS, RatingReport, RatingResult
 from .scaling import known_subjects, scale_quantity, subject_length_ratio
-from .signals import as_signal, check_uniform_time
+from .signals import as_signal, check_same_length, check_uniform_time
 
 __all__ = ["rate_run", "rate_corridor", "CROSS_PLOT_POINTS"]
 
@@ -105,10 +105,19 @@ def _failed(entry: CorridorEntry, source: str, reason: str) -> list[RatingResult
 def rate_corridor(entry: CorridorEntry, ref: ReferenceCurves, subject_id: str, time_s: ArrayLike,
                   channels: Mapping[str, ArrayLike]) -> list[RatingResult]:
     """Ratings of one corridor entry (methods it lists) for a run; failures become results with a reason."""
-    base = entry.citation()
     try:
         t = as_signal(time_s, "time_s", min_length=10)
         check_uniform_time(t)
+    except RatingError as exc:
+        return _failed(entry, entry.citation(), str(exc))
+    return _rate_corridor_on(entry, ref, subject_id, t, channels)
+
+
+def _rate_corridor_on(entry: CorridorEntry, ref: ReferenceCurves, subject_id: str, t: NDArray[np.float64],
+                      channels: Mapping[str, ArrayLike]) -> list[RatingResult]:
+    """:func:`rate_corridor` on a time vector the caller validated (as_signal, check_uniform_time)."""
+    base = entry.citation()
+    try:
         ref, note = _scaled(entry, ref, subject_id)
         source = f"{base}; {note}" if note else base
     except RatingError as exc:
@@ -117,6 +126,43 @@ def rate_corridor(entry: CorridorEntry, ref: ReferenceCurves, subject_id: str, t
         return _rate_entry(entry, ref, source, t, channels)
     except RatingError as exc:
         return _failed(entry, source, str(exc))
+
+
+class _Signals:
+    """Reference and comparison on one uniform independent variable (time, or the normalized arc length of a
+    cross-plot), validated once, on first use, for all the methods an entry lists: the checks of iso18571 and
+    cora (the signals here have >= 10 samples: CROSS_PLOT_POINTS, or >= 10 reference times)."""
+
+    def __init__(self, x: NDArray[np.float64], reference: NDArray[np.float64],
+                 comparison: NDArray[np.float64]) -> None:
+        self._raw = (x, reference, comparison)
+        self._checked: tuple[float, NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]] | None = None
+
+    def checked(self) -> tuple[float, NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+        """(step, x, reference, comparison), else SignalError as iso18571 / cora / madymo_rating would raise."""
+        if self._checked is None:
+            x, r, c = self._raw
+            xs = as_signal(x, "time_s", min_length=10)
+            rs = as_signal(r, "reference", min_length=10)
+            cs = as_signal(c, "comparison", min_length=10)
+            check_same_length(time_s=xs, reference=rs, comparison=cs)
+            self._checked = (check_uniform_time(xs), xs, rs, cs)
+        return self._checked
+
+    def iso18571(self) -> ISO18571Result:
+        """:func:`iso18571` with the default parameters."""
+        dt, _, r, c = self.checked()
+        return iso18571_validated(dt, r, c, iso18571_parameters())
+
+    def cora(self) -> CoraResult:
+        """:func:`cora` with the default parameters."""
+        _, _, r, c = self.checked()
+        return cora_validated(r, c, cora_parameters())
+
+    def madymo(self) -> MadymoResult:
+        """:func:`madymo_rating`."""
+        _, x, r, c = self.checked()
+        return madymo_validated(x, r, c)
 
 
 def _rate_entry(entry: CorridorEntry, ref: ReferenceCurves, source: str, t: NDArray[np.float64],
@@ -138,21 +184,22 @@ def _rate_entry(entry: CorridorEntry, ref: ReferenceCurves, source: str, t: NDAr
         # both loops at CROSS_PLOT_POINTS arc lengths, once for all the methods that rate the resampled loops
         loops = (resample_cross_plot(rx, ry, cx, cy, n=CROSS_PLOT_POINTS)
                  if {"ISO18571", "CORA", "MADYMO"} & set(entry.methods) else None)
+        if loops is not None:
+            comps = (_Signals(loops[0], loops[1], loops[3]), _Signals(loops[0], loops[2], loops[4]))
 
-        def rated(method: Callable[[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]], Any]
-                  ) -> CrossPlotResult:
+        def rated(method: Callable[[_Signals], Any]) -> CrossPlotResult:
             assert loops is not None, "resampled above whenever ISO18571, CORA or MADYMO is listed"
-            return rate_resampled(loops, method)
+            return cross_plot_means(method(comps[0]), method(comps[1]))
 
         for m in entry.methods:
             if m == "ISO18571":
-                res = rated(iso18571)
+                res = rated(_Signals.iso18571)
                 add("ISO18571", res.sub_scores, res.overall, iso_grade(res.overall))
             elif m == "CORA":
-                res = rated(cora)
+                res = rated(_Signals.cora)
                 add("CORA", res.sub_scores, res.overall)
             elif m == "MADYMO":
-                res = rated(madymo_rating)
+                res = rated(_Signals.madymo)
                 for key, method in (("peak_value", "MADYMO_PEAK_VALUE"), ("peak_time", "MADYMO_PEAK_TIME"),
                                     ("wifac", "WIFAC")):
                     v = res.sub_scores[key]
@@ -161,13 +208,14 @@ def _rate_entry(entry: CorridorEntry, ref: ReferenceCurves, source: str, t: NDAr
                 if ref.arcgen is not None:
                     frac = ref.arcgen.fraction_inside(cx, cy, n=CROSS_PLOT_POINTS)
                 elif ref.upper is not None and ref.lower is not None:
-                    px, py = band_polygon(*ref.upper, *ref.lower)
+                    px, py = cached_band_polygon(*ref.upper, *ref.lower)  # validated by band_polygon
                     if loops is not None:  # the run's loop as the methods rate it (same points and scale)
                         sx, sy = loops[3], loops[4]
                     else:
                         _, sx, sy = arc_length_resample(cx, cy, CROSS_PLOT_POINTS,
                                                         scale=(float(np.ptp(rx)), float(np.ptp(ry))))
-                    frac = polygon_hit(sx, sy, px, py)
+                    # polygon_hit without its checks: the resampled loop is finite, the polygon validated
+                    frac = float(np.mean(points_in_polygon(sx, sy, px, py)))
                 else:
                     raise SignalError(f"{entry.id}: CORRIDOR_HIT needs upper/lower curves or an ARCGen corridor")
                 add("CORRIDOR_HIT", {"fraction_inside": frac}, frac)
@@ -182,16 +230,16 @@ def _rate_entry(entry: CorridorEntry, ref: ReferenceCurves, source: str, t: NDAr
         tu = np.linspace(tr[0], tr[-1], max(10, tr.size))
         yr = np.interp(tu, tr, yr)
         tr = tu
-    yc = np.interp(tr, t, y)
+    signals = _Signals(tr, yr, np.interp(tr, t, y))
     for m in entry.methods:
         if m == "ISO18571":
-            r_iso = iso18571(tr, yr, yc)
+            r_iso = signals.iso18571()
             add("ISO18571", r_iso.sub_scores(), r_iso.overall, r_iso.grade)
         elif m == "CORA":
-            r_cora = cora(tr, yr, yc)
+            r_cora = signals.cora()
             add("CORA", r_cora.sub_scores(), r_cora.overall)
         elif m == "MADYMO":
-            r_madymo = madymo_rating(tr, yr, yc)
+            r_madymo = signals.madymo()
             for key, method in (("peak_value", "MADYMO_PEAK_VALUE"), ("peak_time", "MADYMO_PEAK_TIME"),
                                 ("wifac", "WIFAC")):
                 v = getattr(r_madymo, key)
@@ -232,5 +280,5 @@ def rate_run(case_id: str, subject_id: str, time_s: ArrayLike, channels: Mapping
         except RatingError as exc:
             report.results.extend(_failed(entry, entry.citation(), str(exc)))
             continue
-        report.results.extend(rate_corridor(entry, ref, subject_id, t, channels))
+        report.results.extend(_rate_corridor_on(entry, ref, subject_id, t, channels))
     return report

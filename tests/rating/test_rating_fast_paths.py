@@ -1,0 +1,165 @@
+"""rate_run's fast paths against the public functions they stand for, on simulated runs.
+
+rate_run validates each signal once per corridor entry and calls the validated cores of the methods
+(iso18571_validated, cora_validated, madymo_validated), caches reference-side work by content
+(resampled reference loops, band polygons) and uses compiled kernels (smoothed derivative). Here the
+same ratings are recomputed by composing the public, validating functions, and must agree bit for bit.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+
+from hbm_rating import (
+    arc_length_resample,
+    band_polygon,
+    cora,
+    corridors_for_case,
+    iso18571,
+    load_reference,
+    madymo_rating,
+    polygon_hit,
+    rate_cross_plot,
+    rate_run,
+    truncate_unloading,
+)
+from hbm_rating.content_cache import cached_by_content
+from hbm_rating.cross_plot import resample_cross_plot
+from hbm_rating.iso18571 import smoothed_derivative, smoothed_derivative_numpy
+from hbm_rating.rate_run import CROSS_PLOT_POINTS, _channel
+
+
+@pytest.fixture(scope="module")
+def lebarbe_run() -> Any:
+    """A simulated 150 ms Lebarbe 2012 6.7 m/s frontal thorax impact of the 50M (cross-plot reference)."""
+    hbm_sim = pytest.importorskip("hbm_sim")
+    return hbm_sim.run_test("thorax_frontal_lebarbe2012_6_7", "50M", {"duration_s": 0.15})
+
+
+@pytest.fixture(scope="module")
+def viano_run() -> Any:
+    """A simulated Viano 1989 6.52 m/s oblique thorax impact of the 50M (time-history reference with bounds)."""
+    hbm_sim = pytest.importorskip("hbm_sim")
+    return hbm_sim.run_test("thorax_oblique_viano1989_6_52", "50M", {})
+
+
+def _by_method(report: Any) -> dict[str, Any]:
+    return {r.method: r for r in report}
+
+
+def _assert_same(result: Any, subs: dict[str, float], overall: float) -> None:
+    assert result.ok, result.reason
+    assert result.sub_scores == subs
+    assert result.overall == overall
+
+
+def test_cross_plot_ratings_equal_the_public_functions(shared_dir: Path, lebarbe_run: Any) -> None:
+    case = "thorax_frontal_lebarbe2012_6_7"
+    t, ch = lebarbe_run.time_s, lebarbe_run.channels
+    got = _by_method(rate_run(case, "50M", t, ch))
+    entry = corridors_for_case(case)[0]
+    ref = load_reference(entry.id)
+    x, y = _channel(ch, entry.x, t), _channel(ch, entry.y, t)
+    rx, ry = ref.mean
+    start = int(np.argmax(x >= rx[0])) if np.any(x >= rx[0]) else 0
+    cx, cy = truncate_unloading(x[start:], y[start:], float(ry[-1]))
+    iso = rate_cross_plot(rx, ry, cx, cy, iso18571, n=CROSS_PLOT_POINTS)
+    _assert_same(got["ISO18571"], iso.sub_scores, iso.overall)
+    assert 0.2 < iso.overall < 1.0  # a real rating, not a degenerate one
+    res = rate_cross_plot(rx, ry, cx, cy, cora, n=CROSS_PLOT_POINTS)
+    _assert_same(got["CORA"], res.sub_scores, res.overall)
+    res = rate_cross_plot(rx, ry, cx, cy, madymo_rating, n=CROSS_PLOT_POINTS)
+    for key, method in (("peak_value", "MADYMO_PEAK_VALUE"), ("peak_time", "MADYMO_PEAK_TIME"), ("wifac", "WIFAC")):
+        _assert_same(got[method], {"x": getattr(res.x, key), "y": getattr(res.y, key)}, res.sub_scores[key])
+    _, sx, sy = arc_length_resample(cx, cy, CROSS_PLOT_POINTS, scale=(float(np.ptp(rx)), float(np.ptp(ry))))
+    frac = polygon_hit(sx, sy, *band_polygon(*ref.upper, *ref.lower))
+    _assert_same(got["CORRIDOR_HIT"], {"fraction_inside": frac}, frac)
+    # a second run of the same reference (cached reference side) gives the same records
+    assert rate_run(case, "50M", t, ch).results == list(got.values())
+
+
+def test_time_history_ratings_equal_the_public_functions(shared_dir: Path, viano_run: Any) -> None:
+    case = "thorax_oblique_viano1989_6_52"
+    t, ch = viano_run.time_s, viano_run.channels
+    got = _by_method(rate_run(case, "50M", t, ch))
+    entry = corridors_for_case(case)[0]
+    tr, yr = load_reference(entry.id).mean
+    inside = (tr >= t[0]) & (tr <= t[-1])
+    tr, yr = tr[inside], yr[inside]
+    assert np.ptp(np.diff(tr)) <= 1e-6 * np.mean(np.diff(tr))  # uniform reference grid: rated as it is
+    yc = np.interp(tr, t, _channel(ch, entry.y, t))
+    res = iso18571(tr, yr, yc)
+    _assert_same(got["ISO18571"], res.sub_scores(), res.overall)
+    assert got["ISO18571"].grade == res.grade
+    res_c = cora(tr, yr, yc)
+    _assert_same(got["CORA"], res_c.sub_scores(), res_c.overall)
+    res_m = madymo_rating(tr, yr, yc)
+    for key, method in (("peak_value", "MADYMO_PEAK_VALUE"), ("peak_time", "MADYMO_PEAK_TIME"), ("wifac", "WIFAC")):
+        _assert_same(got[method], {key: getattr(res_m, key)}, getattr(res_m, key))
+
+
+def test_smoothed_derivative_compiled_equals_numpy(shared_dir: Path) -> None:
+    ref = load_reference("lebarbe2012_thorax_frontal_6_7")
+    s, rxs, rys, cxs, cys = resample_cross_plot(*ref.mean, *ref.upper, n=CROSS_PLOT_POINTS)
+    dt = float(np.mean(np.diff(s)))
+    for v in (rxs, rys, cxs, cys[148:]):
+        for points in (1, 3, 9, 21):
+            np.testing.assert_array_equal(smoothed_derivative(v, dt, points), smoothed_derivative_numpy(v, dt, points))
+    for n in (2, 3, 9, 10):  # windows shorter than the signal's half
+        v = np.cumsum(np.random.default_rng(n).normal(size=n))
+        np.testing.assert_array_equal(smoothed_derivative(v, 0.1, 9), smoothed_derivative_numpy(v, 0.1, 9))
+    # the derivative of a sampled parabola v = t^2 is 2 t where the 9-point window holds only central
+    # differences (exact for a parabola; the one-sided end differences are not)
+    t = np.arange(50) * 0.01
+    assert np.allclose(smoothed_derivative(t * t, 0.01, 9)[5:-5], 2 * t[5:-5], rtol=0, atol=1e-12)
+
+
+def test_resample_cross_plot_returns_fresh_arrays_of_the_cached_reference(shared_dir: Path) -> None:
+    ref = load_reference("lebarbe2012_thorax_frontal_6_7")
+    rx, ry = ref.mean
+    first = resample_cross_plot(rx, ry, *ref.upper, n=500)
+    scale = (float(np.ptp(rx)), float(np.ptp(ry)))
+    direct = arc_length_resample(rx, ry, 500, scale=scale)
+    for a, b in zip(first[:3], direct, strict=True):
+        np.testing.assert_array_equal(a, b)
+    first[1][:] = 0.0  # the caller owns what it receives: the cache is not changed
+    again = resample_cross_plot(rx, ry, *ref.upper, n=500)
+    np.testing.assert_array_equal(again[1], direct[1])
+    assert again[1].flags.writeable
+
+
+def test_cached_by_content_keys_on_values_not_objects() -> None:
+    calls: list[int] = []
+
+    @cached_by_content(maxsize=4)
+    def total(a: np.ndarray, scale: float) -> tuple[np.ndarray, float]:
+        calls.append(1)
+        if scale < 0:
+            raise ValueError("negative scale")
+        return a * scale, float(np.sum(a)) * scale
+
+    a = np.array([1.0, 2.0, 3.0])
+    r1 = total(a, 2.0)
+    r2 = total(a.copy(), 2.0)  # same content, another object: cached
+    assert len(calls) == 1 and r2[1] == 12.0
+    np.testing.assert_array_equal(r2[0], [2.0, 4.0, 6.0])
+    r1[0][0] = 99.0  # results are copies
+    assert total(a, 2.0)[0][0] == 2.0
+    a[0] = 10.0  # changed in place: a new key
+    assert total(a, 2.0)[1] == 30.0 and len(calls) == 2
+    total(np.array([0.0]), 0.0)
+    total(np.array([-0.0]), 0.0)  # -0.0 is other bits than 0.0
+    total(np.array([0.0]), -0.0)
+    assert len(calls) == 5
+    total(a.astype(np.float32), 2.0)  # another dtype, same values: a new key
+    assert len(calls) == 6
+    for _ in range(2):  # exceptions are not cached
+        with pytest.raises(ValueError, match="negative scale"):
+            total(a, -1.0)
+    assert len(calls) == 8
+    with pytest.raises(TypeError, match="unsupported argument type list"):
+        total([1.0], 2.0)
