@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Sequence
+from functools import lru_cache
 
 import numpy as np
 
@@ -18,7 +19,7 @@ def femur_peak_force(time_s: np.ndarray, force_n: np.ndarray) -> PeakResult:
     """Largest |axial force| (N) and its time (s) (the sign convention of the axial channel is not assumed)."""
     t, _ = check_time(time_s)
     f = check_signal(force_n, "force_n", n=t.size)
-    i = int(np.argmax(np.abs(f)))
+    i = int(np.abs(f).argmax())
     return PeakResult(float(abs(f[i])), float(t[i]))
 
 
@@ -31,6 +32,20 @@ def femur_force_duration(time_s: np.ndarray, force_n: np.ndarray,
     time = first time the worst level is reached; window = (0, tau) of that level."""
     t, dt = check_time(time_s)
     f = np.abs(check_signal(force_n, "force_n", n=t.size))
+    if durations_s is None and forces_n is None:
+        tau, limit = _default_limit(f.size, dt)
+    else:
+        tau, limit = _limit(f.size, dt, durations_s, forces_n)
+    levels = np.sort(f)[::-1]
+    ratio = levels / limit
+    k = int(ratio.argmax())
+    idx = int((f >= levels[k]).argmax())
+    return PeakResult(float(ratio[k]), float(t[idx]), (0.0, float(tau[k])))
+
+
+def _limit(n: int, dt: float, durations_s: Sequence[float] | None,
+           forces_n: Sequence[float] | None) -> tuple[np.ndarray, np.ndarray]:
+    """(tau = 1..n samples * dt (s), the force limit (N) at each tau) of the curve (default data/limits.yaml)."""
     curve = limits()["femur_force_duration"]
     xs = np.asarray(durations_s if durations_s is not None else curve["durations_s"], dtype=float)
     ys = np.asarray(forces_n if forces_n is not None else curve["forces_n"], dtype=float)
@@ -38,9 +53,14 @@ def femur_force_duration(time_s: np.ndarray, force_n: np.ndarray,
         raise InvalidParameterError(
             "force-duration curve needs >= 2 increasing durations and as many forces > 0, "
             f"got durations {xs.tolist()} forces {ys.tolist()}")
-    levels = np.sort(f)[::-1]
-    tau = np.arange(1, f.size + 1, dtype=float) * dt
-    ratio = levels / np.interp(tau, xs, ys)
-    k = int(np.argmax(ratio))
-    idx = int(np.argmax(f >= levels[k]))
-    return PeakResult(float(ratio[k]), float(t[idx]), (0.0, float(tau[k])))
+    tau = np.arange(1, n + 1, dtype=float) * dt
+    return tau, np.interp(tau, xs, ys)
+
+
+@lru_cache(maxsize=16)
+def _default_limit(n: int, dt: float) -> tuple[np.ndarray, np.ndarray]:
+    """_limit of the ECE R94 curve of data/limits.yaml, made once per record length and step (read-only)."""
+    tau, limit = _limit(n, dt, None, None)
+    tau.flags.writeable = False
+    limit.flags.writeable = False
+    return tau, limit

@@ -69,11 +69,11 @@ def clip_3ms(time_s: np.ndarray, signal: np.ndarray, duration_s: float = 0.003,
             f"duration_s={duration_s} s needs between 1 and {x.size} samples at dt={dt} s, got {k}")
     if mode == "cumulative":
         level = float(np.partition(x, x.size - k)[x.size - k])
-        idx = int(np.argmax(x >= level))
+        idx = int((x >= level).argmax())
         return PeakResult(level, float(t[idx]))
     windows = np.lib.stride_tricks.sliding_window_view(x, k)
     mins = windows.min(axis=1)
-    i = int(np.argmax(mins))
+    i = int(mins.argmax())
     return PeakResult(float(mins[i]), float(t[i]), (float(t[i]), float(t[i + k - 1])))
 
 
@@ -96,14 +96,15 @@ def bric(time_s: np.ndarray, omega_x: np.ndarray, omega_y: np.ndarray, omega_z: 
     crit = tuple(critical_rad_s) if critical_rad_s is not None else bric_critical(method)
     if len(crit) != 3 or not all(math.isfinite(c) and c > 0 for c in crit):
         raise InvalidParameterError(f"critical_rad_s must be three finite values > 0, got {crit!r}")
-    peaks = [float(np.max(np.abs(w))) for w in comps]
+    peaks = [float(np.abs(w).max()) for w in comps]
     ratios = [p / c for p, c in zip(peaks, crit, strict=True)]
     j = int(np.argmax(ratios))
-    return PeakResult(float(math.sqrt(sum(r * r for r in ratios))), float(t[int(np.argmax(np.abs(comps[j])))]))
+    return PeakResult(float(math.sqrt(sum(r * r for r in ratios))), float(t[int(np.abs(comps[j]).argmax())]))
 
 
 def window_max(x: np.ndarray, w: int) -> np.ndarray:
-    """m[i] = max(x[i : i + w + 1]) (the window cut at the end of x), by doubling: O(n log w)."""
+    """m[i] = max(x[i : i + w + 1]) (the window cut at the end of x), by doubling: O(n log w). The per-start peak
+    of the HIC bound (tests compare _candidate_starts with the bound written on it)."""
     m = x.copy()
     span = 1  # m[i] = max(x[i : i + span]) (cut at the end)
     while 2 * span <= w + 1:
@@ -121,15 +122,16 @@ def _candidate_starts(a: np.ndarray, cum: np.ndarray, dt: float, w: int) -> tupl
     For a window of length T <= W starting at i, the integral is at most T * M_i with M_i = max a over
     [i, i + W], so HIC <= T * M_i^2.5 <= W * M_i^2.5. The best window of the full length W is an achieved value
     H_lb <= HIC; a start with W * max(M_i, 0)^2.5 < H_lb cannot hold the maximum (nor tie with it). Exact.
+    The bound is increasing in M_i, so a start passes exactly when its window [i, i + W] holds a sample j that
+    passes alone (W * max(a_j, 0)^2.5 >= H_lb): the starts from the first such j - W to the last such j.
     """
     n = a.size
     d_full = cum[w:] - cum[: n - w]
     h_lb = w * dt * (max(float(d_full.max()), 0.0) / (w * dt)) ** 2.5
     if not h_lb > 0.0:
         return 0, n - 1
-    bound = w * dt * np.maximum(window_max(a, w), 0.0) ** 2.5
-    keep = np.flatnonzero(bound >= h_lb * (1.0 - 1e-12))  # relative margin for rounding in the bound
-    return int(keep[0]), int(keep[-1])
+    reach = np.flatnonzero(w * dt * np.maximum(a, 0.0) ** 2.5 >= h_lb * (1.0 - 1e-12))  # margin for rounding
+    return max(0, int(reach[0]) - w), int(reach[-1])
 
 
 def _lag_search(cum: np.ndarray, dt: float, w: int) -> tuple[float, int, int]:
@@ -144,7 +146,7 @@ def _lag_search(cum: np.ndarray, dt: float, w: int) -> tuple[float, int, int]:
     lengths = lags * dt
     with np.errstate(invalid="ignore"):
         vals = np.where(di > 0.0, lengths * (np.maximum(di, 0.0) / lengths) ** 2.5, 0.0)
-    k = int(np.argmax(vals))  # the shortest lag of the highest value
+    k = int(vals.argmax())  # the shortest lag of the highest value
     best = float(vals[k])
     return (best, int(starts[k]), int(lags[k])) if best > 0.0 else (0.0, 0, 0)
 

@@ -27,4 +27,4 @@ def struck_side(spine_accel_y: np.ndarray) -> str:
     right, any unit). A blow on the left pushes the spine to the right, so the largest-magnitude sample is
     positive for a left-side impact ('LE') and negative for a right-side one ('RI')."""
     a = check_signal(spine_accel_y, "spine_accel_y", min_len=1)
-    return "LE" if a[int(np.argmax(np.abs(a)))] >= 0.0 else "RI"
+    return "LE" if a[int(np.abs(a).argmax())] >= 0.0 else "RI"

@@ -52,7 +52,7 @@ def nij(time_s: np.ndarray, fz_n: np.ndarray, my_nm: np.ndarray, intercepts: Map
     for case, mask in (("tf", tension & flexion), ("te", tension & ~flexion),
                        ("cf", ~tension & flexion), ("ce", ~tension & ~flexion)):
         per_case[case] = float(series[mask].max()) if mask.any() else 0.0
-    i = int(np.argmax(series))
+    i = int(series.argmax())
     case = ("t" if tension[i] else "c") + ("f" if flexion[i] else "e")
     return NijResult(float(series[i]), float(t[i]), case, per_case)
 
@@ -61,7 +61,7 @@ def peak_tension(time_s: np.ndarray, fz_n: np.ndarray) -> PeakResult:
     """Largest tensile Fz (N, >= 0) and its time (s)."""
     t, _ = check_time(time_s)
     fz = check_signal(fz_n, "fz_n", n=t.size)
-    i = int(np.argmax(fz))
+    i = int(fz.argmax())
     return PeakResult(max(float(fz[i]), 0.0), float(t[i]))
 
 
@@ -69,7 +69,7 @@ def peak_compression(time_s: np.ndarray, fz_n: np.ndarray) -> PeakResult:
     """Largest compressive load (N, magnitude >= 0) and its time (s)."""
     t, _ = check_time(time_s)
     fz = check_signal(fz_n, "fz_n", n=t.size)
-    i = int(np.argmin(fz))
+    i = int(fz.argmin())
     return PeakResult(max(-float(fz[i]), 0.0), float(t[i]))
 
 
@@ -82,5 +82,5 @@ def nic(time_s: np.ndarray, accel_t1_x_mps2: np.ndarray, accel_head_x_mps2: np.n
     a_rel = a_t1 - a_h
     v_rel = cumulative_integral(a_rel, dt)
     series = 0.2 * a_rel + v_rel * v_rel
-    i = int(np.argmax(series))
+    i = int(series.argmax())
     return PeakResult(float(series[i]), float(t[i]))

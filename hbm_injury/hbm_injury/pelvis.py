@@ -15,7 +15,7 @@ def pelvis_peak_force(time_s: np.ndarray, force_n: np.ndarray) -> PeakResult:
     """Largest |force| (N) and its time (s)."""
     t, _ = check_time(time_s)
     f = check_signal(force_n, "force_n", n=t.size)
-    i = int(np.argmax(np.abs(f)))
+    i = int(np.abs(f).argmax())
     return PeakResult(float(abs(f[i])), float(t[i]))
 
 
@@ -23,7 +23,7 @@ def pelvis_peak_acceleration(time_s: np.ndarray, accel_g: np.ndarray) -> PeakRes
     """Largest resultant acceleration (g) and its time (s)."""
     t, _ = check_time(time_s)
     a = check_signal(accel_g, "accel_g", n=t.size)
-    i = int(np.argmax(a))
+    i = int(a.argmax())
     return PeakResult(float(a[i]), float(t[i]))
 
 

@@ -248,7 +248,7 @@ def _make_tti_signals(ctx: EvalContext) -> tuple[str, np.ndarray, np.ndarray]:
 
 def _tti(ctx: EvalContext) -> dict[str, Any]:
     side, ribs, t12 = _tti_signals(ctx)
-    j, i = np.unravel_index(int(np.argmax(np.abs(ribs))), ribs.shape)
+    j, i = np.unravel_index(int(np.abs(ribs).argmax()), ribs.shape)
     return dict(value=thorax.tti_d(ribs, t12), time=float(i / FIR100_RATE_HZ),
                 limits=_lim(tti_4door_g=limits()["tti_fmvss214_4door_g"]["value"],
                             tti_2door_g=limits()["tti_fmvss214_2door_g"]["value"]),
@@ -259,7 +259,7 @@ def _tti(ctx: EvalContext) -> dict[str, Any]:
 def _tti_pmhs(ctx: EvalContext) -> dict[str, Any]:
     side, ribs, t12 = _tti_signals(ctx)
     mstd = float(limits()["tti_standard_mass_kg"]["value"])
-    rib_peak = np.array([np.max(np.abs(ribs))])
+    rib_peak = np.array([np.abs(ribs).max()])
     value = thorax.tti(rib_peak, t12, float(ctx.param("age_years")), float(ctx.param("mass_kg")), mstd)
     return dict(value=value, limits=_lim(cavanaugh1993_ais4_25pct=limits()["tti_ais4_25pct_g"]["value"]),
                 risk_curve=f"no TTI risk curve in data/risk_curves.yaml (none found); struck side {side}")

@@ -95,7 +95,10 @@ def resultant(components: Sequence[np.ndarray]) -> np.ndarray:
     for i, c in enumerate(arrs):
         if c.shape != n:
             raise InvalidSignalError(f"component {i} has shape {c.shape}, expected {n}")
-    return np.sqrt(np.sum(np.square(arrs), axis=0))
+    total = np.square(arrs[0])
+    for c in arrs[1:]:  # summed in component order, as a sum over the stacked squares (axis 0) adds them
+        total += np.square(c)
+    return np.sqrt(total, out=total)
 
 
 def derivative(x: np.ndarray, dt: float) -> np.ndarray:

@@ -33,7 +33,7 @@ def peak_deflection(time_s: np.ndarray, deflection_m: np.ndarray) -> PeakResult:
     """Largest deflection (m, compression positive) and its time (s)."""
     t, _ = check_time(time_s)
     d = check_signal(deflection_m, "deflection_m", n=t.size)
-    i = int(np.argmax(d))
+    i = int(d.argmax())
     return PeakResult(float(d[i]), float(t[i]))
 
 
@@ -59,7 +59,7 @@ def viscous_criterion(time_s: np.ndarray, deflection_m: np.ndarray, depth_m: flo
     SAE J1727: scale SF 1.3, depth D0 0.229 m for the Hybrid III 50M (data/subjects.yaml)."""
     t = np.asarray(time_s, dtype=float)
     series = vc_series(time_s, deflection_m, depth_m, scale)
-    i = int(np.argmax(series))
+    i = int(series.argmax())
     return PeakResult(float(series[i]), float(t[i]))
 
 
@@ -73,7 +73,7 @@ def tti(rib_accel_g: np.ndarray, t12_accel_g: np.ndarray, age_years: float, mass
         raise InvalidParameterError(f"age_years must be a finite number >= 0, got {age_years!r}")
     mass = _positive("mass_kg", mass_kg)
     mstd = _positive("standard_mass_kg", standard_mass_kg)
-    return 1.4 * float(age_years) + 0.5 * (float(np.max(np.abs(rib))) + float(np.max(np.abs(t12)))) * mass / mstd
+    return 1.4 * float(age_years) + 0.5 * (float(np.abs(rib).max()) + float(np.abs(t12).max())) * mass / mstd
 
 
 def tti_d(rib_accel_g: np.ndarray, t12_accel_g: np.ndarray) -> float:
@@ -84,7 +84,7 @@ def tti_d(rib_accel_g: np.ndarray, t12_accel_g: np.ndarray) -> float:
     if rib.size == 0 or not np.all(np.isfinite(rib)):
         raise InvalidSignalError(f"rib_accel_g must be non-empty and finite, got shape {rib.shape}")
     t12 = check_signal(t12_accel_g, "t12_accel_g", min_len=1)
-    return 0.5 * (float(np.max(np.abs(rib))) + float(np.max(np.abs(t12))))
+    return 0.5 * (float(np.abs(rib).max()) + float(np.abs(t12).max()))
 
 
 def cihalova_ais(cmax: float) -> int:

@@ -162,6 +162,28 @@ def test_window_max_is_the_max_over_each_window(w: int) -> None:
     np.testing.assert_array_equal(head.window_max(x, w), expected)
 
 
+@pytest.mark.parametrize("seed", range(8))
+def test_candidate_starts_are_the_starts_whose_window_peak_passes_the_bound(seed: int) -> None:
+    """_candidate_starts finds the first and last start i whose bound W * max(M_i, 0)^2.5, M_i the peak over
+    [i, i + W] (window_max), reaches the best full-window HIC: pulses, noise, negative stretches, short records."""
+    rng = np.random.default_rng(seed)
+    n = int(rng.integers(20, 3000))
+    t = np.arange(n)
+    a = rng.uniform(5, 150) * np.exp(-0.5 * ((t - rng.uniform(0, n)) / rng.uniform(3, 400)) ** 2)
+    a += rng.normal(0.0, rng.uniform(0.0, 20.0), n)
+    dt = 1e-4
+    cum = head.cumulative_integral(a, dt)
+    for w in sorted({1, 7, 150, 360, n - 1}):
+        if w > n - 1:
+            continue
+        h_lb = w * dt * (max(float((cum[w:] - cum[: n - w]).max()), 0.0) / (w * dt)) ** 2.5
+        if not h_lb > 0.0:
+            assert head._candidate_starts(a, cum, dt, w) == (0, n - 1)
+            continue
+        keep = np.flatnonzero(w * dt * np.maximum(head.window_max(a, w), 0.0) ** 2.5 >= h_lb * (1.0 - 1e-12))
+        assert head._candidate_starts(a, cum, dt, w) == (keep[0], keep[-1])
+
+
 @pytest.mark.parametrize("seed", [3, 4, 5, 6])
 @pytest.mark.parametrize("window", [0.015, 0.036])
 def test_pruned_search_equals_the_exhaustive_search(seed: int, window: float) -> None:

@@ -96,6 +96,8 @@ def test_femur_force_duration_ece_r94() -> None:
     f[120] = -9500.0        # a single 0.1 ms spike above 9.07 kN dominates
     assert femur_force_duration(t, f).value == pytest.approx(9500.0 / (9070.0 - 0.01 * 1490.0), rel=1e-12)
     assert femur_peak_force(t, f).value == 9500.0
+    # the default curve (made once per length and step) and the same curve passed in give the same result
+    assert femur_force_duration(t, f) == femur_force_duration(t, f, durations_s=[0.0, 0.01], forces_n=[9070.0, 7580.0])
 
 
 def test_pelvis_functions_and_viano() -> None:

@@ -66,6 +66,14 @@ def test_derivative_5pt_ends_are_numpy_gradient_edge_order_2() -> None:
     np.testing.assert_allclose(hi.derivative_5pt(t**3 - t, 0.05)[2:-2], 3 * t[2:-2] ** 2 - 1, atol=1e-12)
 
 
+def test_resultant_equals_the_norm_of_the_stacked_components() -> None:
+    rng = np.random.default_rng(12)
+    for m in (1, 2, 3, 6):
+        comps = [rng.normal(size=300) * 10.0 ** rng.uniform(-5, 5, 300) for _ in range(m)]
+        np.testing.assert_array_equal(hi.resultant(comps), np.sqrt(np.sum(np.square(comps), axis=0)))
+        np.testing.assert_allclose(hi.resultant(comps), np.linalg.norm(np.stack(comps), axis=0), rtol=1e-15)
+
+
 def test_curve_label() -> None:
     assert curve_label("hic15_ais3_nhtsa").startswith("hic15_ais3_nhtsa: NHTSA 1999")
     with pytest.raises(InvalidParameterError, match="unknown risk curve"):
