@@ -44,14 +44,20 @@ def arc_length_resample(x: ArrayLike, y: ArrayLike, n: int, *, scale: tuple[floa
     sx, sy = scale
     if not (sx > 0 and sy > 0):
         raise SignalError(f"scale: both axis scales must be > 0, got {scale}")
+    u = np.linspace(0.0, 1.0, n)
+    return (u, *_resampled_at(xx, yy, u, sx, sy))
+
+
+def _resampled_at(xx: NDArray[np.float64], yy: NDArray[np.float64], u: NDArray[np.float64], sx: float, sy: float
+                  ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """(x(u), y(u)) of a validated curve at normalized arc lengths u, arc length on (x/sx, y/sy), sx, sy > 0."""
     seg = np.hypot(np.diff(xx) / sx, np.diff(yy) / sy)
     s = np.concatenate(([0.0], np.cumsum(seg)))
     if s[-1] <= 0.0:
         raise SignalError("x/y: the curve has zero length")
     keep = np.concatenate(([True], seg > 0))  # drop repeated points so s is strictly increasing
     s = s[keep] / s[-1]
-    u = np.linspace(0.0, 1.0, n)
-    return u, np.interp(u, s, xx[keep]), np.interp(u, s, yy[keep])
+    return np.interp(u, s, xx[keep]), np.interp(u, s, yy[keep])
 
 
 def truncate_unloading(x: ArrayLike, y: ArrayLike, y_end: float) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
@@ -77,8 +83,9 @@ def resample_cross_plot(ref_x: ArrayLike, ref_y: ArrayLike, cmp_x: ArrayLike, cm
     scale = (float(np.ptp(rx)), float(np.ptp(ry)))
     if not (scale[0] > 0 and scale[1] > 0):
         raise SignalError(f"ref_x/ref_y: the reference curve has no extent in one axis (ranges {scale})")
-    s, rxs, rys = _reference_resampled(rx, ry, n, scale)
-    _, cxs, cys = arc_length_resample(cx, cy, n, scale=scale)
+    s, rxs, rys = _reference_resampled(rx, ry, n, scale)  # checks n and scale as arc_length_resample does
+    check_same_length(x=cx, y=cy)
+    cxs, cys = _resampled_at(cx, cy, s, *scale)  # what arc_length_resample(cx, cy, n, scale=scale) computes
     return s, rxs, rys, cxs, cys
 
 

@@ -234,7 +234,8 @@ def iso18571_validated(dt: float, r: NDArray[np.float64], c: NDArray[np.float64]
     radius = int(math.ceil(float(p["dtw_window"]) * m)) - 1
     ic, ir = dtw_warp(c_s, r_s, radius)
     # the phase search only accepts windows where the reference varies, so these sums are > 0
-    e_mag = float(np.sum(np.abs(c_s[ic] - r_s[ir]))) / float(np.sum(np.abs(r_s[ir])))
+    r_w = r_s[ir]
+    e_mag = float(np.sum(np.abs(c_s[ic] - r_w))) / float(np.sum(np.abs(r_w)))
     e_m = _error_score(e_mag, float(p["max_magnitude_error"]), float(p["magnitude_exponent"]))
 
     pts = int(p["slope_smoothing_points"])

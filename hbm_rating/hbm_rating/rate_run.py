@@ -128,25 +128,40 @@ def _rate_corridor_on(entry: CorridorEntry, ref: ReferenceCurves, subject_id: st
         return _failed(entry, source, str(exc))
 
 
-class _Signals:
-    """Reference and comparison on one uniform independent variable (time, or the normalized arc length of a
-    cross-plot), validated once, on first use, for all the methods an entry lists: the checks of iso18571 and
-    cora (the signals here have >= 10 samples: CROSS_PLOT_POINTS, or >= 10 reference times)."""
+class _Axis:
+    """The independent variable of an entry's rated signals (time, or the normalized arc length of a cross-plot),
+    validated once, on first use, as iso18571 and cora check ``time_s``: (step, values)."""
 
-    def __init__(self, x: NDArray[np.float64], reference: NDArray[np.float64],
-                 comparison: NDArray[np.float64]) -> None:
-        self._raw = (x, reference, comparison)
+    def __init__(self, x: NDArray[np.float64]) -> None:
+        self._raw = x
+        self._checked: tuple[float, NDArray[np.float64]] | None = None
+
+    def checked(self) -> tuple[float, NDArray[np.float64]]:
+        """(uniform step, x), else SignalError."""
+        if self._checked is None:
+            xs = as_signal(self._raw, "time_s", min_length=10)
+            self._checked = (check_uniform_time(xs), xs)
+        return self._checked
+
+
+class _Signals:
+    """Reference and comparison on an :class:`_Axis`, validated once, on first use, for all the methods an entry
+    lists: the checks of iso18571 and cora (the signals here have >= 10 samples: CROSS_PLOT_POINTS, or >= 10
+    reference times)."""
+
+    def __init__(self, axis: _Axis, reference: NDArray[np.float64], comparison: NDArray[np.float64]) -> None:
+        self._axis = axis
+        self._raw = (reference, comparison)
         self._checked: tuple[float, NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]] | None = None
 
     def checked(self) -> tuple[float, NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
         """(step, x, reference, comparison), else SignalError as iso18571 / cora / madymo_rating would raise."""
         if self._checked is None:
-            x, r, c = self._raw
-            xs = as_signal(x, "time_s", min_length=10)
-            rs = as_signal(r, "reference", min_length=10)
-            cs = as_signal(c, "comparison", min_length=10)
+            step, xs = self._axis.checked()
+            rs = as_signal(self._raw[0], "reference", min_length=10)
+            cs = as_signal(self._raw[1], "comparison", min_length=10)
             check_same_length(time_s=xs, reference=rs, comparison=cs)
-            self._checked = (check_uniform_time(xs), xs, rs, cs)
+            self._checked = (step, xs, rs, cs)
         return self._checked
 
     def iso18571(self) -> ISO18571Result:
@@ -185,7 +200,8 @@ def _rate_entry(entry: CorridorEntry, ref: ReferenceCurves, source: str, t: NDAr
         loops = (resample_cross_plot(rx, ry, cx, cy, n=CROSS_PLOT_POINTS)
                  if {"ISO18571", "CORA", "MADYMO"} & set(entry.methods) else None)
         if loops is not None:
-            comps = (_Signals(loops[0], loops[1], loops[3]), _Signals(loops[0], loops[2], loops[4]))
+            arc = _Axis(loops[0])
+            comps = (_Signals(arc, loops[1], loops[3]), _Signals(arc, loops[2], loops[4]))
 
         def rated(method: Callable[[_Signals], Any]) -> CrossPlotResult:
             assert loops is not None, "resampled above whenever ISO18571, CORA or MADYMO is listed"
@@ -230,7 +246,7 @@ def _rate_entry(entry: CorridorEntry, ref: ReferenceCurves, source: str, t: NDAr
         tu = np.linspace(tr[0], tr[-1], max(10, tr.size))
         yr = np.interp(tu, tr, yr)
         tr = tu
-    signals = _Signals(tr, yr, np.interp(tr, t, y))
+    signals = _Signals(_Axis(tr), yr, np.interp(tr, t, y))
     for m in entry.methods:
         if m == "ISO18571":
             r_iso = signals.iso18571()
