@@ -72,21 +72,41 @@ def _lagged_sums_kernel(reference: NDArray[np.float64], comparison: NDArray[np.f
     """(sxy, sx, sxx, sy, syy) at lags -max_lag..max_lag, cell by cell (compiled by numba).
 
     The cross sums are accumulated sample by sample over all lags at once (the inner loop runs over
-    lags, so it vectorizes), each lag in ascending sample order. The other sums are differences of
+    lags, so it vectorizes; four samples per pass where they hold every lag), each lag in ascending
+    sample order. The other sums are differences of
     sequential cumulative sums, the same operations as :func:`lagged_sums_numpy`.
     """
     n = reference.size
     big = max_lag
     nl = 2 * big + 1
     sxy = np.zeros(nl)
-    for i in range(n):
-        ri = reference[i]
-        k_lo = max(-big, -i)  # lags whose overlap holds sample i of the reference: 0 <= i + k < n
-        k_hi = min(big, n - 1 - i)
-        c = comparison[i + k_lo:i + k_hi + 1]
-        out = sxy[k_lo + big:k_hi + big + 1]
-        for q in range(k_hi - k_lo + 1):
-            out[q] += c[q] * ri
+    i = 0
+    while i < n:
+        if big <= i and i + 4 <= n - big:
+            # samples i .. i+3 each hold every lag: their four products are added per lag in sample
+            # order, in one pass over the lags (a quarter of the loads and stores of one pass per sample)
+            r0, r1, r2, r3 = reference[i], reference[i + 1], reference[i + 2], reference[i + 3]
+            c0 = comparison[i - big:i - big + nl]
+            c1 = comparison[i + 1 - big:i + 1 - big + nl]
+            c2 = comparison[i + 2 - big:i + 2 - big + nl]
+            c3 = comparison[i + 3 - big:i + 3 - big + nl]
+            for q in range(nl):
+                acc = sxy[q]
+                acc += c0[q] * r0
+                acc += c1[q] * r1
+                acc += c2[q] * r2
+                acc += c3[q] * r3
+                sxy[q] = acc
+            i += 4
+        else:
+            ri = reference[i]
+            k_lo = max(-big, -i)  # lags whose overlap holds sample i of the reference: 0 <= i + k < n
+            k_hi = min(big, n - 1 - i)
+            c = comparison[i + k_lo:i + k_hi + 1]
+            out = sxy[k_lo + big:k_hi + big + 1]
+            for q in range(k_hi - k_lo + 1):
+                out[q] += c[q] * ri
+            i += 1
     c1 = np.zeros(n + 1)
     c2 = np.zeros(n + 1)
     r1 = np.zeros(n + 1)

@@ -189,3 +189,32 @@ def test_points_in_polygon_compiled_equals_numpy_on_integer_grids() -> None:
         x, y = rng.normal(size=400), rng.integers(-4, 5, size=400).astype(float)
         x[:m], y[:m] = px, py
         np.testing.assert_array_equal(points_in_polygon(x, y, px, py), points_in_polygon_numpy(x, y, px, py))
+
+
+def _sequential_cross_sums(r: np.ndarray, c: np.ndarray, max_lag: int) -> list[float]:
+    """sum c[i+k] r[i] per lag, each accumulated from 0.0 in ascending sample order (plain Python floats)."""
+    n = r.size
+    rl, cl = r.tolist(), c.tolist()
+    out = []
+    for k in range(-max_lag, max_lag + 1):
+        acc = 0.0
+        for i in range(max(0, -k), min(n, n - k)):
+            acc += cl[i + k] * rl[i]
+        out.append(acc)
+    return out
+
+
+def test_lagged_cross_sums_are_sequential_sums_bit_for_bit(shared_dir: Path) -> None:
+    """The compiled kernel's documented order (each lag in ascending sample order, four samples per pass where
+    they hold every lag) gives exactly the sequential sums: on the Lebarbe loops and on short random signals
+    whose lag ranges cover the edge cases (every lag, none, fewer than four samples holding all lags)."""
+    pytest.importorskip("numba")
+    from hbm_rating.lagged_sums import lagged_sums
+
+    for r, c in _lebarbe_components():
+        assert lagged_sums(r, c, 200).sxy.tolist() == _sequential_cross_sums(r, c, 200)
+    rng = np.random.default_rng(9)
+    for n in (1, 2, 3, 4, 5, 7, 8, 9, 13, 40):
+        for max_lag in sorted({lag for lag in (0, 1, 2, 3, n // 4, n // 2, n - 1) if lag < n}):
+            r, c = rng.normal(size=n), rng.normal(size=n)
+            assert lagged_sums(r, c, max_lag).sxy.tolist() == _sequential_cross_sums(r, c, max_lag), (n, max_lag)
