@@ -109,21 +109,29 @@ def cfc_filter(signal: np.ndarray, sample_rate_hz: float, cfc: float, *, standar
 
 
 def cfc_filter_rows(table: np.ndarray, sample_rate_hz: float, classes: Sequence[float], *,
-                    standard: str = "sae") -> np.ndarray:
-    """Row r of the 2-D `table` (any unit per row, samples along axis 1 at `sample_rate_hz` Hz) filtered with CFC
-    ``classes[r]``: a new (rows, n) float64 array whose rows equal ``cfc_filter(table[r], sample_rate_hz,
-    classes[r])`` bit for bit. Errors as :func:`cfc_filter`."""
+                    rows: Sequence[int] | None = None, standard: str = "sae") -> np.ndarray:
+    """Rows of the 2-D `table` (any unit per row, samples along axis 1 at `sample_rate_hz` Hz), each filtered with
+    its own CFC class: result row r is ``cfc_filter(table[rows[r]], sample_rate_hz, classes[r])`` bit for bit
+    (`rows` default: every row of `table` in order; a row may be picked more than once). Returns a new
+    (len(classes), n) float64 array. Errors as :func:`cfc_filter` (NaN/Inf only matter in the picked rows)."""
     x = np.asarray(table, dtype=float)
-    if x.ndim != 2 or x.shape[0] != len(classes):
-        raise InvalidSignalError(f"table must be 2-D with one row per class ({len(classes)}), got shape {x.shape}")
+    pick = np.arange(x.shape[0] if x.ndim == 2 else 0) if rows is None else np.asarray(rows, dtype=np.intp)
+    if x.ndim != 2 or pick.ndim != 1 or pick.size != len(classes):
+        raise InvalidSignalError(f"table must be 2-D with one picked row per class ({len(classes)}), got table "
+                                 f"shape {x.shape} and {pick.size} rows")
+    if pick.size and not (0 <= int(pick.min()) and int(pick.max()) < x.shape[0]):
+        raise InvalidSignalError(f"rows must index the {x.shape[0]} rows of table, got {pick.tolist()}")
     kernel = compiled(_rows_kernel)
-    if kernel is None or x.shape[0] == 0 or x.shape[1] < 3 or not np.isfinite(x).all():
-        return _rows_by_class(x, sample_rate_hz, classes, standard)  # also raises cfc_filter's errors
+    if kernel is None or pick.size == 0 or x.shape[1] < 3:
+        return _rows_by_class(x[pick], sample_rate_hz, classes, standard)  # also raises cfc_filter's errors
     try:
         coef, pad_s = _row_coefficients(sample_rate_hz, tuple(classes), standard)
     except TypeError:  # an unhashable argument: not a number; cfc_coefficients names it
-        return _rows_by_class(x, sample_rate_hz, classes, standard)
-    result: np.ndarray = kernel(np.ascontiguousarray(x), coef, _pad_length(x.shape[1], sample_rate_hz, pad_s))
+        return _rows_by_class(x[pick], sample_rate_hz, classes, standard)
+    out, finite = kernel(np.ascontiguousarray(x), pick, coef, _pad_length(x.shape[1], sample_rate_hz, pad_s))
+    if not finite:  # NaN/Inf in a picked row (cfc_filter raises on it) or an overflow (it returns the same rows)
+        return _rows_by_class(x[pick], sample_rate_hz, classes, standard)
+    result: np.ndarray = out
     return result
 
 
@@ -151,29 +159,32 @@ def _row_coefficients(sample_rate_hz: float, classes: tuple[float, ...], standar
     return coef, pad_s
 
 
-def _rows_kernel(x: np.ndarray, coef: np.ndarray, npad: int) -> np.ndarray:
-    """The compiled form of cfc_filter over the rows of `x` (rows, n), row r with the coefficients coef[:, r]
-    (see _row_coefficients), `npad` samples of inverted mirror at each end.
+def _rows_kernel(x: np.ndarray, pick: np.ndarray, coef: np.ndarray, npad: int) -> tuple[np.ndarray, bool]:
+    """The compiled form of cfc_filter over the rows ``x[pick[r]]`` of `x` (table, n), row r with the coefficients
+    coef[:, r] (see _row_coefficients), `npad` samples of inverted mirror at each end; also whether every output of
+    both passes is finite, which it is exactly when every picked input sample is (a NaN/Inf input sample makes the
+    forward and then the backward output at its position NaN/Inf: b0 > 0 times it plus anything is not finite;
+    finite inputs give finite outputs barring overflow near 1e308, where the caller falls back to cfc_filter).
 
     The padded record is stored time-major (ext[k, r]), so the inner loop over rows is a vector operation. Each
     step is scipy lfilter's transposed direct form II for a0 = 1: y = z0 + b0 x; z0 = z1 + x b1 - y a1;
     z1 = x b2 - y a2, starting from zi * (first sample); the backward pass runs the same step from the last sample
     down over the forward output.
     """
-    rows, n = x.shape
+    rows = pick.size
+    n = x.shape[1]
     m = n + 2 * npad
     ext = np.empty((m, rows))
-    for k in range(npad):
-        for r in range(rows):
-            ext[k, r] = 2.0 * x[r, 0] - x[r, npad - k]
     for k in range(n):
         for r in range(rows):
-            ext[npad + k, r] = x[r, k]
+            ext[npad + k, r] = x[pick[r], k]
     for k in range(npad):
         for r in range(rows):
-            ext[npad + n + k, r] = 2.0 * x[r, n - 1] - x[r, n - 2 - k]
+            ext[k, r] = 2.0 * ext[npad, r] - ext[2 * npad - k, r]  # 2 x[0] - x[npad - k]
+            ext[npad + n + k, r] = 2.0 * ext[npad + n - 1, r] - ext[npad + n - 2 - k, r]  # 2 x[n-1] - x[n-2-k]
     b0, b1, b2 = coef[0].copy(), coef[1].copy(), coef[2].copy()
     a1, a2 = coef[3].copy(), coef[4].copy()
+    probe = np.zeros(rows)  # sum of 0 * output: stays 0 while the outputs are finite, NaN after a NaN or Inf
     for step in (1, -1):  # forward pass, then the backward pass over its output
         k = 0 if step == 1 else m - 1
         z0 = coef[5] * ext[k]
@@ -185,9 +196,10 @@ def _rows_kernel(x: np.ndarray, coef: np.ndarray, npad: int) -> np.ndarray:
                 z0[r] = z1[r] + xn * b1[r] - yn * a1[r]
                 z1[r] = xn * b2[r] - yn * a2[r]
                 ext[k, r] = yn
+                probe[r] += 0.0 * yn
             k += step
     out = np.empty((rows, n))
     for k in range(n):
         for r in range(rows):
             out[r, k] = ext[npad + k, r]
-    return out
+    return out, bool(np.isfinite(probe).all())

@@ -11,7 +11,7 @@ import numpy as np
 
 from .data import subject_params as load_subject_params
 from .errors import InjuryError, InvalidParameterError, InvalidSignalError
-from .registry import CRITERIA, EvalContext, MissingParameter, criterion
+from .registry import CRITERIA, ChannelTable, EvalContext, MissingParameter, criterion
 from .results import INVALID, NOT_COMPUTABLE, CriterionResult, InjuryReport
 from .signals import UniformTime, time_vector, uniform_time
 
@@ -50,9 +50,12 @@ def _validate(channels: Mapping[str, Any], sample_rate_hz: float) -> tuple[dict[
     return arrays, n
 
 
-def _all_finite(arrays: Mapping[str, np.ndarray]) -> dict[str, bool]:
-    """code -> whether every sample of the channel is finite."""
-    return {code: bool(np.isfinite(a).all()) for code, a in arrays.items()}
+def _all_finite(arrays: Mapping[str, np.ndarray], table: np.ndarray | None = None) -> dict[str, bool]:
+    """code -> whether every sample of the channel is finite (channels of one length), by one isfinite over
+    `table`, the channels stacked in the mapping's order (stacked here if not given)."""
+    if table is None:
+        table = np.stack(list(arrays.values())) if arrays else np.empty((0, 0))
+    return dict(zip(arrays, np.isfinite(table).all(axis=1).tolist(), strict=True))
 
 
 @lru_cache(maxsize=16)
@@ -81,8 +84,12 @@ def evaluate(channels: Mapping[str, Any], sample_rate_hz: float, subject_id: str
             else:
                 params[key] = value
     specs = CRITERIA if criteria is None else tuple(criterion(name) for name in criteria)
-    finite = _all_finite({c: arrays[c] for spec in specs for c in spec.channels if c in arrays})  # channels in use
-    ctx = EvalContext(arrays, float(sample_rate_hz), _run_time(n, float(sample_rate_hz)), subject_id, params)
+    used = {c: arrays[c] for spec in specs for c in spec.channels if c in arrays}  # the channels in use, stacked once
+    samples = np.stack(list(used.values())) if used else np.empty((0, n))
+    table = ChannelTable({c: i for i, c in enumerate(used)}, samples)
+    finite = _all_finite(used, table.samples)
+    ctx = EvalContext(arrays, float(sample_rate_hz), _run_time(n, float(sample_rate_hz)), subject_id, params,
+                      table)
     # every runnable criterion's channels, one 2-D filter call per CFC class
     ctx.prefilter([pair for spec in specs if all(finite.get(c, False) for c in spec.channels)
                    for pair in spec.cfc.items()])

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
-from typing import Any, TypeVar, cast
+from typing import Any, NamedTuple, TypeVar, cast
 
 import numpy as np
 
@@ -19,8 +19,8 @@ from .results import NAN, OK, CriterionResult
 from .risk import curve_label, risk
 from .signals import resultant, to_g
 
-__all__ = ["CriterionSpec", "EvalContext", "CRITERIA", "channel_cfc_classes", "criterion", "criteria_names",
-           "MissingParameter"]
+__all__ = ["ChannelTable", "CriterionSpec", "EvalContext", "CRITERIA", "channel_cfc_classes", "criterion",
+           "criteria_names", "MissingParameter"]
 
 T = TypeVar("T")
 
@@ -63,15 +63,25 @@ class MissingParameter(Exception):
     """A subject parameter the criterion needs is None (no source); becomes 'not_computable'."""
 
 
+class ChannelTable(NamedTuple):
+    """Channels stacked as the rows of one 2-D array (SI samples): code -> row, and the array."""
+
+    row: Mapping[str, int]
+    samples: np.ndarray
+
+
 @dataclass
 class EvalContext:
-    """What a criterion's compute function sees: raw SI channels, rate, time, subject parameters."""
+    """What a criterion's compute function sees: raw SI channels, rate, time, subject parameters; `table`
+    optionally holds the same channels stacked (evaluate makes it for its finiteness check), which
+    :meth:`prefilter` then filters from instead of stacking them again."""
 
     channels: Mapping[str, np.ndarray]
     sample_rate_hz: float
     time_s: np.ndarray
     subject_id: str
     params: Mapping[str, Any]
+    table: ChannelTable | None = None
     _cache: dict[tuple[str, int], np.ndarray] = field(default_factory=dict)
     _shared: dict[str, Any] = field(default_factory=dict)
 
@@ -86,10 +96,15 @@ class EvalContext:
         """Filter the (code, cfc) pairs not filtered yet with one cfc_filter_rows call (row by row the same
         numbers as :meth:`filtered` would give one channel at a time)."""
         todo = list(dict.fromkeys(pair for pair in pairs if pair[0] in self.channels and pair not in self._cache))
-        if todo:
-            rows = cfc_filter_rows(np.stack([self.channels[code] for code, _ in todo]), self.sample_rate_hz,
-                                   [cfc for _, cfc in todo])
-            self._cache.update(zip(todo, rows, strict=True))
+        if not todo:
+            return
+        classes = [cfc for _, cfc in todo]
+        table = self.table
+        if table is not None and all(code in table.row for code, _ in todo):
+            rows = cfc_filter_rows(table.samples, self.sample_rate_hz, classes, rows=[table.row[c] for c, _ in todo])
+        else:
+            rows = cfc_filter_rows(np.stack([self.channels[code] for code, _ in todo]), self.sample_rate_hz, classes)
+        self._cache.update(zip(todo, rows, strict=True))
 
     def shared(self, key: str, make: Callable[[EvalContext], T]) -> T:
         """make(self), computed once per run under `key`: what several criteria derive alike (the head resultant

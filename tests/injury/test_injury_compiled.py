@@ -83,7 +83,18 @@ def test_filter_rows_short_records_and_errors() -> None:
     x[1, 7] = np.nan
     with pytest.raises(InvalidSignalError, match="NaN or Inf"):
         cfc_filter_rows(x, 10000.0, [180, 180])
-    with pytest.raises(InvalidSignalError, match="one row per class"):
+    got = cfc_filter_rows(x, 10000.0, [180, 600, 180], rows=[0, 0, 0])  # the NaN row is not picked
+    np.testing.assert_array_equal(got, np.stack([cfc_filter(x[0], 10000.0, c) for c in (180, 600, 180)]))
+    x[1, 7] = np.inf
+    with pytest.raises(InvalidSignalError, match="NaN or Inf"):
+        cfc_filter_rows(x, 10000.0, [180, 60], rows=[0, 1])
+    with pytest.raises(InvalidSignalError, match="must index"):
+        cfc_filter_rows(x, 10000.0, [180], rows=[2])
+    huge = np.full((1, 50), 1.7e308)  # finite, but the mirror padding overflows: the same Inf/NaN as cfc_filter
+    huge[0, 1::2] = -1.7e308
+    with np.errstate(over="ignore", invalid="ignore"):
+        np.testing.assert_array_equal(cfc_filter_rows(huge, 10000.0, [180]), cfc_filter(huge, 10000.0, 180))
+    with pytest.raises(InvalidSignalError, match="one picked row per class"):
         cfc_filter_rows(x, 10000.0, [180])
     with pytest.raises(InvalidParameterError, match="needs a sample rate above"):
         cfc_filter_rows(np.zeros((1, 50)), 1000.0, [1000])
