@@ -55,7 +55,8 @@ def _all_finite(arrays: Mapping[str, np.ndarray], table: np.ndarray | None = Non
     `table`, the channels stacked in the mapping's order (stacked here if not given)."""
     if table is None:
         table = np.stack(list(arrays.values())) if arrays else np.empty((0, 0))
-    return dict(zip(arrays, np.isfinite(table).all(axis=1).tolist(), strict=True))
+    finite = np.all(np.isfinite(table), axis=1, keepdims=False)
+    return dict(zip(arrays, np.asarray(finite).tolist(), strict=True))
 
 
 @lru_cache(maxsize=16)
