@@ -26,7 +26,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from .errors import ParameterError, SignalError
 from .iso18571 import corridor_score
-from .lagged_sums import lagged_sums, preferred_lag_order
+from .lagged_sums import best_correlated_lag, lagged_sums
 from .parameters import parameters_with_overrides
 from .signals import as_signal, check_same_length, check_uniform_time
 
@@ -87,13 +87,9 @@ def cora_validated(r: NDArray[np.float64], c: NDArray[np.float64], p: Mapping[st
     d_min, d_max = float(p["min_phase_shift"]) * n, float(p["max_phase_shift"]) * n
     max_lag = int(math.floor(d_max))
     s = lagged_sums(r, c, max_lag)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        k = s.sxy / np.sqrt(s.sxx * s.syy)
-    k = np.where((s.sxx > 0) & (s.syy > 0), k, -np.inf)
-    if not np.isfinite(k).any():
+    best, k_best, finite = best_correlated_lag(s, pearson=False)
+    if not finite:
         raise SignalError("reference/comparison: zero energy over every shifted window, cross-correlation undefined")
-    order = preferred_lag_order(max_lag)
-    best = int(order[int(np.argmax(k[order]))])
     lag = int(s.lags[best])
     if abs(lag) <= d_min:
         v = 1.0
@@ -103,7 +99,7 @@ def cora_validated(r: NDArray[np.float64], c: NDArray[np.float64], p: Mapping[st
         v = ((d_max - abs(lag)) / (d_max - d_min)) ** float(p["phase_exponent"])
     q = float(s.sxx[best] / s.syy[best])
     g = (q if q <= 1.0 else 1.0 / q) ** float(p["size_exponent"])
-    prog = (0.5 * (float(k[best]) + 1.0)) ** float(p["progression_exponent"])
+    prog = (0.5 * (k_best + 1.0)) ** float(p["progression_exponent"])
     w = p["cross_correlation_weights"]
     cross = float(w["phase"]) * v + float(w["size"]) * g + float(w["progression"]) * prog
     overall = float(p["weight_corridor"]) * corridor + float(p["weight_cross_correlation"]) * cross

@@ -32,7 +32,7 @@ from numpy.typing import ArrayLike, NDArray
 from .dtw import dtw_path
 from .errors import ParameterError, SignalError
 from .jit import compiled
-from .lagged_sums import lagged_sums, preferred_lag_order
+from .lagged_sums import best_correlated_lag, lagged_sums
 from .parameters import parameters_with_overrides
 from .signals import as_signal, check_same_length, check_uniform_time
 
@@ -121,16 +121,10 @@ def phase_shift(reference: NDArray[np.float64], comparison: NDArray[np.float64],
     smaller |k|, then to the negative lag.
     """
     s = lagged_sums(reference - reference.mean(), comparison - comparison.mean(), max_lag)
-    vx = s.m * s.sxx - s.sx * s.sx
-    vy = s.m * s.syy - s.sy * s.sy
-    with np.errstate(invalid="ignore", divide="ignore"):
-        rho = (s.m * s.sxy - s.sx * s.sy) / np.sqrt(vx * vy)
-    rho = np.where((vx > 0) & (vy > 0), rho, -np.inf)
-    if not np.isfinite(rho).any():
+    best, rho, finite = best_correlated_lag(s, pearson=True)
+    if not finite:
         raise SignalError("reference/comparison: constant over every shifted window, correlation undefined")
-    order = preferred_lag_order(max_lag)
-    best = order[int(np.argmax(rho[order]))]
-    return int(s.lags[best]), float(rho[best])
+    return int(s.lags[best]), rho
 
 
 def dtw_warp(x: NDArray[np.float64], y: NDArray[np.float64], radius: int) -> tuple[NDArray[np.intp], NDArray[np.intp]]:
@@ -150,7 +144,7 @@ def smoothed_derivative(values: NDArray[np.float64], dt: float, points: int) -> 
     operations, bit-identical), else :func:`smoothed_derivative_numpy`.
     """
     kernel = compiled(_smoothed_derivative_kernel)
-    if kernel is None or values.size < 2:
+    if kernel is None or values.size < 2 or dt == 0.0:  # dt = 0: numpy's inf/nan (numba would raise)
         return smoothed_derivative_numpy(values, dt, points)
     return kernel(np.ascontiguousarray(values, dtype=np.float64), float(dt), int(points))
 

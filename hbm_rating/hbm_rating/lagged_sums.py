@@ -19,7 +19,8 @@ from scipy.signal import correlate
 
 from .jit import compiled
 
-__all__ = ["LaggedSums", "lagged_sums", "lagged_sums_numpy", "preferred_order", "preferred_lag_order"]
+__all__ = ["LaggedSums", "lagged_sums", "lagged_sums_numpy", "preferred_order", "preferred_lag_order",
+           "correlations", "best_correlated_lag", "best_correlated_lag_numpy"]
 
 
 @dataclass(frozen=True)
@@ -148,3 +149,80 @@ def preferred_lag_order(max_lag: int) -> NDArray[np.intp]:
     order = preferred_order(np.arange(-max_lag, max_lag + 1))
     order.flags.writeable = False
     return order
+
+
+def correlations(s: LaggedSums, *, pearson: bool) -> NDArray[np.float64]:
+    """The normalized correlation at each lag, -inf where it is undefined (numpy).
+
+    pearson: (m sxy - sx sy) / sqrt((m sxx - sx^2) (m syy - sy^2)), -inf where a variance is not > 0
+    (the ISO/TS 18571 phase search); else sxy / sqrt(sxx syy), -inf where an energy is not > 0 (the CORA
+    cross-correlation).
+    """
+    if pearson:
+        num = s.m * s.sxy - s.sx * s.sy
+        vx = s.m * s.sxx - s.sx * s.sx
+        vy = s.m * s.syy - s.sy * s.sy
+    else:
+        num, vx, vy = s.sxy, s.sxx, s.syy
+    with np.errstate(invalid="ignore", divide="ignore"):
+        values = num / np.sqrt(vx * vy)
+    return np.where((vx > 0) & (vy > 0), values, -np.inf)
+
+
+def best_correlated_lag(s: LaggedSums, *, pearson: bool) -> tuple[int, float, bool]:
+    """(index into ``s.lags`` of the largest :func:`correlations` value in :func:`preferred_order`, that value,
+    whether any lag's value is finite). Ties go to the smaller |lag|, then to the negative one (the first
+    maximum in that order, as np.argmax; a NaN counts as the maximum, as in np.argmax). Compiled when numba
+    is available (the same operations per lag, bit-identical), else numpy."""
+    kernel = compiled(_best_correlated_lag_kernel)
+    if kernel is None:
+        return best_correlated_lag_numpy(s, pearson=pearson)
+    order = preferred_lag_order((s.lags.size - 1) // 2)
+    best, value, finite = kernel(s.m, s.sxy, s.sx, s.sxx, s.sy, s.syy, order, pearson)
+    return int(best), float(value), bool(finite)
+
+
+def best_correlated_lag_numpy(s: LaggedSums, *, pearson: bool) -> tuple[int, float, bool]:
+    """:func:`best_correlated_lag` with numpy (the fallback without numba)."""
+    order = preferred_lag_order((s.lags.size - 1) // 2)
+    values = correlations(s, pearson=pearson)
+    best = int(order[int(np.argmax(values[order]))])
+    return best, float(values[best]), bool(np.isfinite(values).any())
+
+
+def _best_correlated_lag_kernel(m: NDArray[np.float64], sxy: NDArray[np.float64], sx: NDArray[np.float64],
+                                sxx: NDArray[np.float64], sy: NDArray[np.float64], syy: NDArray[np.float64],
+                                order: NDArray[np.intp], pearson: bool) -> tuple[int, float, bool]:
+    """:func:`best_correlated_lag` lag by lag (compiled by numba): the operations of :func:`correlations`,
+    then the first maximum in ``order`` (np.argmax semantics: the first NaN, if any, wins)."""
+    inf = np.inf
+    values = np.empty(m.size)
+    finite = False
+    for t in range(m.size):
+        if pearson:
+            num = m[t] * sxy[t] - sx[t] * sy[t]
+            vx = m[t] * sxx[t] - sx[t] * sx[t]
+            vy = m[t] * syy[t] - sy[t] * sy[t]
+        else:
+            num, vx, vy = sxy[t], sxx[t], syy[t]
+        if vx > 0 and vy > 0:
+            den = np.sqrt(vx * vy)
+            if den != 0.0:
+                v = num / den
+            else:  # vx * vy underflowed: IEEE division by zero as numpy does it (numba would raise)
+                v = inf if num > 0 else (-inf if num < 0 else np.nan)
+        else:
+            v = -inf
+        values[t] = v
+        finite = finite or np.isfinite(v)
+    best = order[0]
+    best_value = values[best]
+    if not np.isnan(best_value):
+        for j in range(1, order.size):
+            v = values[order[j]]
+            if np.isnan(v):
+                best, best_value = order[j], v
+                break
+            if v > best_value:
+                best, best_value = order[j], v
+    return best, best_value, finite

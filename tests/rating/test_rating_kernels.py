@@ -208,9 +208,11 @@ def test_lagged_cross_sums_are_sequential_sums_bit_for_bit(shared_dir: Path) -> 
     """The compiled kernel's documented order (each lag in ascending sample order, four samples per pass where
     they hold every lag) gives exactly the sequential sums: on the Lebarbe loops and on short random signals
     whose lag ranges cover the edge cases (every lag, none, fewer than four samples holding all lags)."""
-    pytest.importorskip("numba")
+    from hbm_rating.jit import numba_enabled
     from hbm_rating.lagged_sums import lagged_sums
 
+    if not numba_enabled():
+        pytest.skip("the compiled kernel is not in use (numba absent or HBM_RATING_NO_NUMBA set)")
     for r, c in _lebarbe_components():
         assert lagged_sums(r, c, 200).sxy.tolist() == _sequential_cross_sums(r, c, 200)
     rng = np.random.default_rng(9)
@@ -218,3 +220,43 @@ def test_lagged_cross_sums_are_sequential_sums_bit_for_bit(shared_dir: Path) -> 
         for max_lag in sorted({lag for lag in (0, 1, 2, 3, n // 4, n // 2, n - 1) if lag < n}):
             r, c = rng.normal(size=n), rng.normal(size=n)
             assert lagged_sums(r, c, max_lag).sxy.tolist() == _sequential_cross_sums(r, c, max_lag), (n, max_lag)
+
+
+def _sums(**arrays: np.ndarray):  # type: ignore[no-untyped-def]
+    from hbm_rating.lagged_sums import LaggedSums
+
+    n = arrays["sxy"].size
+    lags = np.arange(-(n // 2), n // 2 + 1)
+    full = {"m": np.full(n, 10.0), "sx": np.zeros(n), "sy": np.zeros(n), "sxx": np.ones(n), "syy": np.ones(n)}
+    full.update(arrays)
+    return LaggedSums(lags=lags, **full)
+
+
+@pytest.mark.parametrize("pearson", [True, False])
+def test_best_correlated_lag_compiled_equals_numpy(shared_dir: Path, pearson: bool) -> None:
+    """The lag choice and value on the Lebarbe loops (raw and centred, as CORA and ISO/TS 18571 use them),
+    and on crafted sums: exact ties (to the small |lag|, then the negative one), windows without variance
+    or energy (-inf), a NaN (wins, as in np.argmax), underflowing products (IEEE division by zero)."""
+    from hbm_rating.lagged_sums import best_correlated_lag, best_correlated_lag_numpy, lagged_sums
+
+    for r, c in _lebarbe_components():
+        for rr, cc in ((r, c), (r - r.mean(), c - c.mean())):
+            for max_lag in (0, 5, 120, 200):
+                s = lagged_sums(rr, cc, max_lag)
+                assert best_correlated_lag(s, pearson=pearson) == best_correlated_lag_numpy(s, pearson=pearson)
+    cases = [
+        _sums(sxy=np.array([1.0, 2.0, 3.0, 2.0, 3.0])),  # tie between lags 0 and +2: not the larger |lag|
+        _sums(sxy=np.array([3.0, 2.0, 1.0, 2.0, 3.0])),  # tie between -2 and +2: the negative lag
+        _sums(sxy=np.array([5.0, 2.0, 1.0, 2.0, 3.0]), sxx=np.array([0.0, 1.0, 1.0, 1.0, 1.0])),  # lag -2 empty
+        _sums(sxy=np.ones(5), sxx=np.zeros(5)),  # nothing defined: value -inf, no finite lag
+        _sums(sxy=np.array([1.0, np.nan, 0.5, 2.0, 0.0])),  # a NaN
+        _sums(sxy=np.array([1e-300, -1e-300, 0.0, 1.0, 0.5]), sxx=np.full(5, 1e-170), syy=np.full(5, 1e-170),
+              m=np.ones(5)),  # sxx * syy underflows to 0
+    ]
+    for s in cases:
+        got, ref = best_correlated_lag(s, pearson=pearson), best_correlated_lag_numpy(s, pearson=pearson)
+        assert got[0] == ref[0] and got[2] == ref[2]
+        assert got[1] == ref[1] or (np.isnan(got[1]) and np.isnan(ref[1]))
+    assert best_correlated_lag(cases[0], pearson=False)[0] == 2  # index of lag 0 in -2..2
+    assert best_correlated_lag(cases[1], pearson=False)[0] == 0  # lag -2
+    assert best_correlated_lag(cases[3], pearson=pearson)[1:] == (-np.inf, False)
