@@ -24,7 +24,7 @@ from .jit import compiled
 from .results import HicResult, PeakResult
 from .signals import check_signal, check_time, cumulative_integral
 
-__all__ = ["hic", "clip_3ms", "bric", "BRIC_METHODS"]
+__all__ = ["hic", "hic_windows", "clip_3ms", "bric", "BRIC_METHODS"]
 
 BRIC_METHODS = ("average", "csdm", "mps")
 HIC_BLOCK_VALUES = 65536  # values per block of the lag search (512 kB of float64: a cache-sized working set)
@@ -33,23 +33,40 @@ HIC_BLOCK_VALUES = 65536  # values per block of the lag search (512 kB of float6
 def hic(time_s: np.ndarray, accel_g: np.ndarray, max_window_s: float) -> HicResult:
     """HIC with maximum window `max_window_s` (s; 0.015 for HIC15, 0.036 for HIC36) of a filtered resultant
     acceleration `accel_g` (g) sampled at the uniform times `time_s` (s). Returns value, t1, t2 (s)."""
-    if not (isinstance(max_window_s, (int, float)) and math.isfinite(max_window_s) and max_window_s > 0):
-        raise InvalidParameterError(f"max_window_s must be a finite number > 0 s, got {max_window_s!r}")
+    return hic_windows(time_s, accel_g, (max_window_s,))[0]
+
+
+def hic_windows(time_s: np.ndarray, accel_g: np.ndarray, max_windows_s: Sequence[float]) -> list[HicResult]:
+    """:func:`hic` for each maximum window of `max_windows_s` (s), from one search over the lags of the longest:
+    the same results as one hic() call per window."""
+    for max_window_s in max_windows_s:
+        if not (isinstance(max_window_s, (int, float)) and math.isfinite(max_window_s) and max_window_s > 0):
+            raise InvalidParameterError(f"max_window_s must be a finite number > 0 s, got {max_window_s!r}")
     t, dt = check_time(time_s)
     a = check_signal(accel_g, "accel_g", n=t.size)
     cum = cumulative_integral(a, dt)
     n = a.size
-    w = min(n - 1, int(math.floor(max_window_s / dt + 1e-9)))
-    if w < 1:
-        raise InvalidParameterError(
-            f"max_window_s={max_window_s} s is shorter than one sample step ({dt} s)")
-    # only the starts that can hold the best window are searched (a proven bound, _candidate_starts)
-    lo, hi = _candidate_starts(a, cum, dt, w)
-    best, bi, bl = _lag_search(cum[lo : min(n, hi + w + 1)], dt, w)
-    bi += lo
-    if bl == 0:
-        return HicResult(0.0, float(t[0]), float(t[0]))
-    return HicResult(float(best), float(t[bi]), float(t[bi + bl]))
+    windows = [min(n - 1, int(math.floor(max_window_s / dt + 1e-9))) for max_window_s in max_windows_s]
+    for max_window_s, w in zip(max_windows_s, windows, strict=True):
+        if w < 1:
+            raise InvalidParameterError(
+                f"max_window_s={max_window_s} s is shorter than one sample step ({dt} s)")
+    if not windows:
+        return []
+    # only the starts that can hold the best window of some window length are searched (a proven bound,
+    # _candidate_starts): starts outside every range cannot reach any of the maxima, so searching the union of
+    # the ranges with the lags of the longest window leaves each window's value, first best start and lag
+    ranges = [_candidate_starts(a, cum, dt, w) for w in windows]
+    lo = min(r[0] for r in ranges)
+    w_max = max(windows)
+    di, starts = _lag_maxima_of(cum[lo : min(n, max(r[1] for r in ranges) + w_max + 1)], w_max)
+    out = []
+    for w in windows:
+        best, bi, bl = _best_lag(di[:w], starts[:w], dt)
+        bi += lo
+        out.append(HicResult(0.0, float(t[0]), float(t[0])) if bl == 0 else
+                   HicResult(float(best), float(t[bi]), float(t[bi + bl])))
+    return out
 
 
 def clip_3ms(time_s: np.ndarray, signal: np.ndarray, duration_s: float = 0.003,
@@ -138,11 +155,23 @@ def _lag_search(cum: np.ndarray, dt: float, w: int) -> tuple[float, int, int]:
     """Exhaustive HIC search over every start of `cum` (cumulative integral, g*s) and every lag 1..w samples:
     (value, start index, lag in samples); the first best start per lag and the shortest lag of the best value,
     as a scan over starts and lags would find them."""
-    n = cum.size
-    w = min(w, n - 1)
+    di, starts = _lag_maxima_of(cum, w)
+    return _best_lag(di, starts, dt)
+
+
+def _lag_maxima_of(cum: np.ndarray, w: int) -> tuple[np.ndarray, np.ndarray]:
+    """(max_i cum[i + L] - cum[i], its first i) for the lags L = 1..min(w, cum.size - 1): compiled when numba is
+    available (_lag_maxima_kernel), else numpy blocks (_lag_maxima); the same numbers."""
+    w = min(w, cum.size - 1)
     kernel = compiled(_lag_maxima_kernel)
-    di, starts = _lag_maxima(cum, w) if kernel is None else kernel(cum, w)
-    lags = np.arange(1, w + 1)
+    return _lag_maxima(cum, w) if kernel is None else kernel(cum, w)
+
+
+def _best_lag(di: np.ndarray, starts: np.ndarray, dt: float) -> tuple[float, int, int]:
+    """(HIC, start, lag) of the best lag, given the per-lag maxima `di` (g*s) and their starts of the lags 1..len:
+    HIC(L) = L dt (di / (L dt))^2.5; the shortest lag of the highest value; (0, 0, 0) when no window has a positive
+    integral."""
+    lags = np.arange(1, di.size + 1)
     lengths = lags * dt
     with np.errstate(invalid="ignore"):
         vals = np.where(di > 0.0, lengths * (np.maximum(di, 0.0) / lengths) ** 2.5, 0.0)

@@ -165,9 +165,17 @@ def _head_res_g(ctx: EvalContext) -> np.ndarray:
                                                                      for code in HEAD_AC])))
 
 
+# Maximum windows (s) of the registered HIC criteria: HIC15 (FMVSS 208 since 2000) and HIC36 (FMVSS 208 before 2000,
+# data/limits.yaml), the windows their names state.
+HIC_WINDOWS_S = (0.015, 0.036)
+
+
 def _hic(window_s: float, limit_key: str, curve: str) -> Callable[[EvalContext], dict[str, Any]]:
+    k = HIC_WINDOWS_S.index(window_s)
+
     def compute(ctx: EvalContext) -> dict[str, Any]:
-        r = head.hic(ctx.time_s, _head_res_g(ctx), window_s)
+        # every registered window from one search (head.hic_windows: the same as one head.hic call per window)
+        r = ctx.shared("hic", lambda c: head.hic_windows(c.time_s, _head_res_g(c), HIC_WINDOWS_S))[k]
         lim = ctx.limit(limit_key) if limit_key != "hic36" else float(limits()["hic36"]["value"])
         return dict(value=r.value, time=r.t1, window=(r.t1, r.t2), limits=_lim(**{limit_key: lim}),
                     risk=risk(curve, r.value), risk_curve=curve_label(curve))
@@ -352,9 +360,9 @@ def _build() -> tuple[CriterionSpec, ...]:
         return CriterionSpec(name, region, unit, codes, {c: cfc for c in codes}, compute, description, proposed)
 
     return (
-        spec("HIC15", "head", "1", HEAD_AC, CFC_HEAD_ACCEL, _hic(0.015, "hic15", "hic15_ais3_nhtsa"),
+        spec("HIC15", "head", "1", HEAD_AC, CFC_HEAD_ACCEL, _hic(HIC_WINDOWS_S[0], "hic15", "hic15_ais3_nhtsa"),
              "HIC with a 15 ms maximum window on the resultant head CG acceleration (g)"),
-        spec("HIC36", "head", "1", HEAD_AC, CFC_HEAD_ACCEL, _hic(0.036, "hic36", "hic36_ais3_prasad_mertz"),
+        spec("HIC36", "head", "1", HEAD_AC, CFC_HEAD_ACCEL, _hic(HIC_WINDOWS_S[1], "hic36", "hic36_ais3_prasad_mertz"),
              "HIC with a 36 ms maximum window"),
         spec("head_3ms", "head", "g", HEAD_AC, CFC_HEAD_ACCEL, _head_3ms,
              "resultant head acceleration exceeded for a cumulative 3 ms"),

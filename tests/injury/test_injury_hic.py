@@ -201,3 +201,25 @@ def test_pruned_search_equals_the_exhaustive_search(seed: int, window: float) ->
     r = hic(t, a, window)
     assert r.value == value
     assert (r.t1, r.t2) == (t[start], t[start + lag])
+
+
+@pytest.mark.parametrize("seed", [7, 8, 9, 10])
+def test_hic_windows_equal_the_exhaustive_search_of_each_window(seed: int) -> None:
+    """head.hic_windows (one search for several windows, what evaluate uses for HIC15 and HIC36) gives for each
+    window the value and window of the exhaustive search over every start and lag of the whole record."""
+    rng = np.random.default_rng(seed)
+    fs = 10000.0
+    t = np.arange(int(rng.integers(400, 3000))) / fs
+    centre, width = rng.uniform(0.01, t[-1]), rng.uniform(0.002, 0.03)
+    a = rng.uniform(40, 150) * np.exp(-0.5 * ((t - centre) / width) ** 2) + rng.normal(0.0, 3.0, t.size)
+    windows = (0.015, 0.036, 0.004)
+    dt = head.check_time(t)[1]  # the step hic uses (mean of the steps)
+    cum = head.cumulative_integral(a, dt)
+    for window, r in zip(windows, head.hic_windows(t, a, windows), strict=True):
+        value, start, lag = head._lag_search(cum, dt, int(round(window * fs)))
+        assert r.value == value
+        assert (r.t1, r.t2) == ((t[start], t[start + lag]) if lag else (t[0], t[0]))
+        assert hic(t, a, window) == r
+    assert head.hic_windows(t, a, ()) == []
+    with pytest.raises(InvalidParameterError, match="shorter than one sample step"):
+        head.hic_windows(t, a, (0.015, 0.00001))
