@@ -109,9 +109,30 @@ def corridor_score(reference: NDArray[np.float64], comparison: NDArray[np.float6
     if norm == 0.0:
         raise SignalError("reference: all zero, the corridor widths (fractions of max |reference|) vanish")
     d_in, d_out = inner * norm, outer * norm
-    diff = np.abs(comparison - reference)
-    c = ((d_out - np.clip(diff, d_in, d_out)) / (d_out - d_in)) ** exponent
+    kernel = compiled(_corridor_values_kernel)
+    if kernel is not None and exponent in (1.0, 2.0) and d_out > d_in and reference.size == comparison.size:
+        # numpy evaluates ** 1 and ** 2 as a copy and a square: the kernel does the same per sample
+        c = kernel(np.ascontiguousarray(reference, dtype=np.float64),
+                   np.ascontiguousarray(comparison, dtype=np.float64), d_in, d_out, exponent == 2.0)
+    else:
+        diff = np.abs(comparison - reference)
+        c = ((d_out - np.clip(diff, d_in, d_out)) / (d_out - d_in)) ** exponent
     return float(np.mean(c))
+
+
+def _corridor_values_kernel(reference: NDArray[np.float64], comparison: NDArray[np.float64], d_in: float,
+                            d_out: float, square: bool) -> NDArray[np.float64]:
+    """Per-sample corridor scores ((d_out - clip(|c - r|, d_in, d_out)) / (d_out - d_in))^(2 or 1), sample by
+    sample with numpy's operations (clip keeps a NaN; compiled by numba)."""
+    out = np.empty(reference.size)
+    width = d_out - d_in
+    for i in range(reference.size):
+        diff = abs(comparison[i] - reference[i])
+        if not np.isnan(diff):
+            diff = min(max(diff, d_in), d_out)
+        v = (d_out - diff) / width
+        out[i] = v * v if square else v
+    return out
 
 
 def phase_shift(reference: NDArray[np.float64], comparison: NDArray[np.float64], max_lag: int) -> tuple[int, float]:

@@ -163,3 +163,32 @@ def test_cached_by_content_keys_on_values_not_objects() -> None:
     assert len(calls) == 8
     with pytest.raises(TypeError, match="unsupported argument type list"):
         total([1.0], 2.0)
+
+
+def test_corridor_score_equals_the_numpy_formula(shared_dir: Path) -> None:
+    """The compiled per-sample corridor scores (exponents 1 and 2) against the formula in numpy, bit for bit, on
+    the Lebarbe loops and on random pairs, including NaN (np.clip keeps it) and zero-width inner corridors."""
+    from hbm_rating.iso18571 import corridor_score
+
+    def numpy_score(r: np.ndarray, c: np.ndarray, inner: float, outer: float, exponent: float) -> float:
+        norm = float(np.max(np.abs(r)))
+        d_in, d_out = inner * norm, outer * norm
+        return float(np.mean(((d_out - np.clip(np.abs(c - r), d_in, d_out)) / (d_out - d_in)) ** exponent))
+
+    ref = load_reference("lebarbe2012_thorax_frontal_6_7")
+    _, rxs, rys, cxs, cys = resample_cross_plot(*ref.mean, *ref.upper, n=CROSS_PLOT_POINTS)
+    rng = np.random.default_rng(4)
+    pairs = [(rxs, cxs), (rys, cys)]
+    for n in (1, 7, 1000):
+        r = rng.normal(size=n)
+        pairs.append((r, r + rng.normal(size=n) * 10 ** rng.uniform(-3, 1)))
+    nan_pair = (pairs[-1][0], pairs[-1][1].copy())
+    nan_pair[1][5] = np.nan
+    for r, c in pairs + [nan_pair]:
+        for exponent in (1.0, 2.0, 3.0):
+            for inner, outer in ((0.05, 0.5), (0.0, 0.3)):
+                got = corridor_score(r, c, inner=inner, outer=outer, exponent=exponent)
+                want = numpy_score(r, c, inner, outer, exponent)
+                assert got == want or (np.isnan(got) and np.isnan(want))
+    assert np.isnan(corridor_score(*nan_pair, inner=0.05, outer=0.5, exponent=2.0))
+    assert 0.3 < corridor_score(rys, cys, inner=0.05, outer=0.5, exponent=2.0) < 1.0
