@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 from collections.abc import Iterable, Mapping
 from functools import lru_cache
-from typing import Any, TypedDict
+from typing import Any
 
 import numpy as np
 
@@ -18,15 +18,6 @@ from .signals import UniformTime, time_vector, uniform_time
 __all__ = ["evaluate", "MIN_SAMPLES"]
 
 MIN_SAMPLES = 5
-
-
-class _SpecFields(TypedDict):
-    """The CriterionResult fields every result of one criterion spec shares."""
-
-    name: str
-    region: str
-    unit: str
-    channels: tuple[str, ...]
 
 
 def _validate(channels: Mapping[str, Any], sample_rate_hz: float) -> tuple[dict[str, np.ndarray], int]:
@@ -91,31 +82,27 @@ def evaluate(channels: Mapping[str, Any], sample_rate_hz: float, subject_id: str
     finite = _all_finite(used, table.samples)
     ctx = EvalContext(arrays, float(sample_rate_hz), _run_time(n, float(sample_rate_hz)), subject_id, params,
                       table)
-    # every runnable criterion's channels, one 2-D filter call per CFC class
-    ctx.prefilter([pair for spec in specs if all(finite.get(c, False) for c in spec.channels)
-                   for pair in spec.cfc.items()])
+    runnable = {c for c, ok in finite.items() if ok}  # channels present and finite
+    # every runnable criterion's channels, filtered by one cfc_filter_rows call
+    ctx.prefilter([pair for spec in specs if runnable.issuperset(spec.channels) for pair in spec.cfc.items()])
     results: list[CriterionResult] = []
     for spec in specs:
-        base = _SpecFields(name=spec.name, region=spec.region, unit=spec.unit, channels=spec.channels)
-        missing = [c for c in spec.channels if c not in arrays]
-        if missing:
+        if runnable.issuperset(spec.channels):
+            try:
+                results.append(spec.run(ctx))
+                continue
+            except MissingParameter as exc:
+                status, reason = NOT_COMPUTABLE, str(exc)
+            except (InjuryError, ValueError) as exc:
+                status, reason = INVALID, f"{type(exc).__name__}: {exc}"
+        elif missing := [c for c in spec.channels if c not in arrays]:
             proposed = set(missing) & set(spec.proposed_channels)
             note = " (not in channels.yaml; requested from hbm_sim)" if proposed else ""
-            results.append(CriterionResult(status=NOT_COMPUTABLE, reason=f"missing channels {missing}{note}", **base))
-            continue
-        bad = [c for c in spec.channels if not finite[c]]
-        if bad:
-            counts = {c: int(np.count_nonzero(~np.isfinite(arrays[c]))) for c in bad}
-            results.append(CriterionResult(status=INVALID, reason=f"NaN/Inf samples in channels {counts}", **base))
-            continue
-        try:
-            result = spec.run(ctx)
-        except MissingParameter as exc:
-            results.append(CriterionResult(status=NOT_COMPUTABLE, reason=str(exc), **base))
-            continue
-        except (InjuryError, ValueError) as exc:
-            results.append(CriterionResult(status=INVALID, reason=f"{type(exc).__name__}: {exc}", **base))
-            continue
-        results.append(result)
+            status, reason = NOT_COMPUTABLE, f"missing channels {missing}{note}"
+        else:
+            counts = {c: int(np.count_nonzero(~np.isfinite(arrays[c]))) for c in spec.channels if not finite[c]}
+            status, reason = INVALID, f"NaN/Inf samples in channels {counts}"
+        results.append(CriterionResult(name=spec.name, region=spec.region, status=status, unit=spec.unit,
+                                       channels=spec.channels, reason=reason))
     return InjuryReport(results, subject_id=subject_id, case_id=case_id, sample_rate_hz=float(sample_rate_hz),
                         n_samples=n)
