@@ -90,16 +90,8 @@ def _extreme(values: np.ndarray, sign: float) -> int:
 
 def peak_value_rating(reference: ArrayLike, comparison: ArrayLike) -> float:
     """1 - relative error of the comparison's global peak against the reference's, floored at 0."""
-    return _peak_value(as_signal(reference, "reference"), as_signal(comparison, "comparison"))
-
-
-def _peak_value(f: NDArray[np.float64], g: NDArray[np.float64]) -> float:
-    i_f = int(np.argmax(np.abs(f)))
-    p_f = float(f[i_f])
-    if p_f == 0.0:
-        raise SignalError("reference: all zero, the peak value rating is undefined")
-    p_g = float(g[_extreme(g, np.sign(p_f))])
-    return max(0.0, 1.0 - abs(p_g - p_f) / abs(p_f))
+    f, g = as_signal(reference, "reference"), as_signal(comparison, "comparison")
+    return _peak_value(f, g, *_peak_indices(f, g, "peak value"))
 
 
 def peak_time_rating(time_s: ArrayLike, reference: ArrayLike, comparison: ArrayLike) -> float:
@@ -109,15 +101,24 @@ def peak_time_rating(time_s: ArrayLike, reference: ArrayLike, comparison: ArrayL
     g = as_signal(comparison, "comparison")
     check_same_length(time_s=t, reference=f, comparison=g)
     check_uniform_time(t)
-    return _peak_time(t, f, g)
+    return _peak_time(t, *_peak_indices(f, g, "peak time"))
 
 
-def _peak_time(t: NDArray[np.float64], f: NDArray[np.float64], g: NDArray[np.float64]) -> float:
+def _peak_indices(f: NDArray[np.float64], g: NDArray[np.float64], rating: str) -> tuple[int, int]:
+    """(index of the reference value of largest magnitude, index of the comparison extreme of its sign)."""
     i_f = int(np.argmax(np.abs(f)))
     if f[i_f] == 0.0:
-        raise SignalError("reference: all zero, the peak time rating is undefined")
-    t_g = float(t[_extreme(g, np.sign(f[i_f]))])
-    return max(0.0, 1.0 - abs(t_g - float(t[i_f])) / float(t[-1] - t[0]))
+        raise SignalError(f"reference: all zero, the {rating} rating is undefined")
+    return i_f, _extreme(g, np.sign(f[i_f]))
+
+
+def _peak_value(f: NDArray[np.float64], g: NDArray[np.float64], i_f: int, i_g: int) -> float:
+    p_f, p_g = float(f[i_f]), float(g[i_g])
+    return max(0.0, 1.0 - abs(p_g - p_f) / abs(p_f))
+
+
+def _peak_time(t: NDArray[np.float64], i_f: int, i_g: int) -> float:
+    return max(0.0, 1.0 - abs(float(t[i_g]) - float(t[i_f])) / float(t[-1] - t[0]))
 
 
 def wifac(reference: ArrayLike, comparison: ArrayLike, *, delta: float | None = None) -> float:
@@ -129,10 +130,15 @@ def wifac(reference: ArrayLike, comparison: ArrayLike, *, delta: float | None = 
 
 
 def _wifac(f: NDArray[np.float64], g: NDArray[np.float64], d: float) -> float:
-    f2, g2 = f * f, g * g
-    w = np.maximum(f2, g2)
-    crit = np.maximum(0.0, f * g) / np.maximum(d, w)
-    return float(1.0 - np.sqrt(np.sum(w * (1.0 - crit) ** 2) / max(d, float(np.sum(w)))))
+    w = f * f
+    np.maximum(w, g * g, out=w)  # W_n = max(f_n^2, g_n^2)
+    crit = f * g
+    np.maximum(0.0, crit, out=crit)
+    np.divide(crit, np.maximum(d, w), out=crit)  # crit_n = max(0, f_n g_n) / max(delta, W_n)
+    np.subtract(1.0, crit, out=crit)
+    np.square(crit, out=crit)
+    np.multiply(w, crit, out=crit)  # W_n (1 - crit_n)^2
+    return float(1.0 - np.sqrt(float(np.sum(crit)) / max(d, float(np.sum(w)))))
 
 
 def madymo_rating(time_s: ArrayLike, reference: ArrayLike, comparison: ArrayLike) -> MadymoResult:
@@ -145,7 +151,8 @@ def madymo_rating(time_s: ArrayLike, reference: ArrayLike, comparison: ArrayLike
 def madymo_validated(t: NDArray[np.float64], r: NDArray[np.float64], c: NDArray[np.float64]) -> MadymoResult:
     """:func:`madymo_rating` of signals validated by the caller: time ``t`` uniform and increasing, reference
     ``r`` and comparison ``c``, all finite 1-D float64 arrays of one length >= 2."""
-    return _result(_peak_value(r, c), _peak_time(t, r, c), _wifac(r, c, _delta()))
+    i_f, i_g = _peak_indices(r, c, "peak value")  # the peak time rating uses the same two peaks
+    return _result(_peak_value(r, c, i_f, i_g), _peak_time(t, i_f, i_g), _wifac(r, c, _delta()))
 
 
 def _result(pv: float, pt: float, wf: float) -> MadymoResult:

@@ -25,6 +25,7 @@ from numpy.typing import ArrayLike, NDArray
 from hbm_injury import cfc_filter
 from hbm_injury.errors import InjuryError
 
+from .content_cache import cached_by_content
 from .cora import CoraResult, cora_parameters, cora_validated
 from .corridor_hit import bounds_on_common_times, cached_band_polygon, corridor_hit, points_in_polygon
 from .corridors import (
@@ -140,8 +141,13 @@ class _Axis:
         """(uniform step, x), else SignalError."""
         if self._checked is None:
             xs = as_signal(self._raw, "time_s", min_length=10)
-            self._checked = (check_uniform_time(xs), xs)
+            self._checked = (_uniform_step(xs), xs)
         return self._checked
+
+
+# check_uniform_time of an axis, once per content: the axes rated here are the same for every run (the arc
+# lengths of a cross-plot, the reference times of a time history)
+_uniform_step = cached_by_content(maxsize=64)(check_uniform_time)
 
 
 class _Signals:

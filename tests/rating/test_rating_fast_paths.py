@@ -192,3 +192,22 @@ def test_corridor_score_equals_the_numpy_formula(shared_dir: Path) -> None:
                 assert got == want or (np.isnan(got) and np.isnan(want))
     assert np.isnan(corridor_score(*nan_pair, inner=0.05, outer=0.5, exponent=2.0))
     assert 0.3 < corridor_score(rys, cys, inner=0.05, outer=0.5, exponent=2.0) < 1.0
+
+
+def test_wifac_equals_the_formula_bit_for_bit(shared_dir: Path) -> None:
+    """wifac (in-place numpy) against Rawska et al. eq. 1/2 as written, on the Lebarbe loops and random pairs."""
+    from hbm_rating import wifac
+
+    def formula(f: np.ndarray, g: np.ndarray, d: float = 1e-6) -> float:
+        w = np.maximum(f * f, g * g)
+        crit = np.maximum(0.0, f * g) / np.maximum(d, w)
+        return float(1.0 - np.sqrt(np.sum(w * (1.0 - crit) ** 2) / max(d, float(np.sum(w)))))
+
+    ref = load_reference("lebarbe2012_thorax_frontal_6_7")
+    _, rxs, rys, cxs, cys = resample_cross_plot(*ref.mean, *ref.upper, n=CROSS_PLOT_POINTS)
+    rng = np.random.default_rng(8)
+    pairs = [(rxs, cxs), (rys, cys), (rys, -cys), (np.zeros(5), np.zeros(5))]
+    pairs += [(rng.normal(size=n), rng.normal(size=n)) for n in (2, 9, 1000)]
+    for f, g in pairs:
+        assert wifac(f, g) == formula(f, g)
+    assert 0.5 < wifac(rys, cys) < 1.0 and wifac(rys, -cys) == 0.0
