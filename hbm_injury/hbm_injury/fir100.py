@@ -103,10 +103,14 @@ def fir100_after_prefilter(prefiltered: np.ndarray, sample_rate_hz: float, *,
             f"signal of {t_end * 1000:.3f} ms is too short for the {s['subsample_rate_hz']:g} Hz FIR100 grid")
     taps = fir100_coefficients()
     half = (taps.size - 1) // 2
-    y = np.interp(t, t_in, pre)
+    ext = np.empty(t.size + 2 * half)  # the grid signal with `half` edge-held samples at each end
+    y = ext[half : half + t.size]
+    y[:] = np.interp(t, t_in, pre)
     if remove_bias:
-        y = y - y[: max(1, int(s["bias_samples"]))].mean()
-    ext = np.concatenate((np.full(half, y[0]), y, np.full(half, y[-1])))
+        k = max(1, int(s["bias_samples"]))
+        y -= np.add.reduce(y[:k]) / k  # the mean of the first k samples
+    ext[:half] = y[0]
+    ext[half + t.size :] = y[-1]
     return t.copy(), np.convolve(ext, taps, mode="valid")
 
 

@@ -113,10 +113,10 @@ def bric(time_s: np.ndarray, omega_x: np.ndarray, omega_y: np.ndarray, omega_z: 
     crit = tuple(critical_rad_s) if critical_rad_s is not None else bric_critical(method)
     if len(crit) != 3 or not all(math.isfinite(c) and c > 0 for c in crit):
         raise InvalidParameterError(f"critical_rad_s must be three finite values > 0, got {crit!r}")
-    peaks = [float(np.abs(w).max()) for w in comps]
-    ratios = [p / c for p, c in zip(peaks, crit, strict=True)]
-    j = int(np.argmax(ratios))
-    return PeakResult(float(math.sqrt(sum(r * r for r in ratios))), float(t[int(np.abs(comps[j]).argmax())]))
+    mags = [np.abs(w) for w in comps]
+    ratios = [float(m.max()) / c for m, c in zip(mags, crit, strict=True)]
+    j = max(range(3), key=ratios.__getitem__)  # the first largest ratio
+    return PeakResult(float(math.sqrt(sum(r * r for r in ratios))), float(t[int(mags[j].argmax())]))
 
 
 def window_max(x: np.ndarray, w: int) -> np.ndarray:

@@ -19,6 +19,7 @@ from .signals import check_signal, check_time, cumulative_integral
 __all__ = ["nij", "occipital_condyle_moment", "peak_tension", "peak_compression", "nic"]
 
 _INTERCEPT_KEYS = ("tension", "compression", "flexion", "extension")
+_LOAD_CASES = ("tf", "te", "cf", "ce")  # tension/compression x flexion/extension
 
 
 def occipital_condyle_moment(my_nm: np.ndarray, fx_n: np.ndarray, offset_m: float) -> np.ndarray:
@@ -48,10 +49,12 @@ def nij(time_s: np.ndarray, fz_n: np.ndarray, my_nm: np.ndarray, intercepts: Map
     n_t = np.where(tension, fz / ften, -fz / fcom)
     n_m = np.where(flexion, my / mflx, -my / mext)
     series = n_t + n_m
-    per_case = {}
-    for case, mask in (("tf", tension & flexion), ("te", tension & ~flexion),
-                       ("cf", ~tension & flexion), ("ce", ~tension & ~flexion)):
-        per_case[case] = float(series[mask].max()) if mask.any() else 0.0
+    # load case of each sample, 0..3 = tf, te, cf, ce; each case's peak (0.0 for a case no sample is in)
+    case_of = (~tension).view(np.int8) * 2 + (~flexion).view(np.int8)
+    peaks = np.full(4, -np.inf)
+    np.maximum.at(peaks, case_of, series)
+    present = np.bincount(case_of, minlength=4) > 0
+    per_case = {case: float(peaks[k]) if present[k] else 0.0 for k, case in enumerate(_LOAD_CASES)}
     i = int(series.argmax())
     case = ("t" if tension[i] else "c") + ("f" if flexion[i] else "e")
     return NijResult(float(series[i]), float(t[i]), case, per_case)

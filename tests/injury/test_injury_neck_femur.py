@@ -56,6 +56,28 @@ def test_nij_load_cases(fz: float, my: float, case: str, value: float) -> None:
     assert r.per_case[case] == pytest.approx(value, rel=1e-12)
 
 
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_nij_per_case_peaks_are_the_peaks_over_each_quadrant(seed: int) -> None:
+    """per_case = the largest Nij(t) among the samples of each sign quadrant of (Fz, My) (Fz = 0 counts as tension,
+    My = 0 as flexion); 0.0 for a quadrant no sample falls in (here the last one: no compression-extension)."""
+    rng = np.random.default_rng(seed)
+    t = np.arange(800) / FS
+    fz = rng.normal(0.0, 3000.0, t.size)
+    my = rng.normal(0.0, 100.0, t.size)
+    fz[::50], my[::70] = 0.0, 0.0
+    for allowed in ("all", "no_ce"):
+        if allowed == "no_ce":
+            my = np.where(fz < 0, np.abs(my), my)
+        r = nij(t, fz, my, INT_50M)
+        n = (np.where(fz >= 0, fz / INT_50M["tension"], -fz / INT_50M["compression"])
+             + np.where(my >= 0, my / INT_50M["flexion"], -my / INT_50M["extension"]))
+        for case, mask in (("tf", (fz >= 0) & (my >= 0)), ("te", (fz >= 0) & (my < 0)),
+                           ("cf", (fz < 0) & (my >= 0)), ("ce", (fz < 0) & (my < 0))):
+            assert r.per_case[case] == (float(n[mask].max()) if mask.any() else 0.0), case
+        assert r.value == n.max() and r.per_case[r.load_case] == r.value
+    assert r.per_case["ce"] == 0.0
+
+
 def test_condyle_moment_and_peaks() -> None:
     my = np.array([10.0, 20.0, 30.0])
     fx = np.array([100.0, -200.0, 300.0])
