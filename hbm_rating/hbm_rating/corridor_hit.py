@@ -78,9 +78,21 @@ def _points_in_polygon_kernel(x: NDArray[np.float64], y: NDArray[np.float64], px
             edges[fill[b]] = e
             fill[b] += 1
     out = np.zeros(n, dtype=np.bool_)
+    b = -1
     for k in range(n):
         xx, yy = x[k], y[k]
-        b = np.searchsorted(u, yy, side="right") - 1
+        # the slab of yy, searchsorted(u, yy, "right") - 1 (the largest b with u[b] <= yy, -1 below u[0]):
+        # consecutive points of a curve lie in the same or a nearby slab, so walk a few slabs from the previous
+        # point's first and search only when that does not reach it
+        steps = 0
+        while steps < 3 and b + 1 < u.size and u[b + 1] <= yy:
+            b += 1
+            steps += 1
+        while steps < 3 and b >= 0 and u[b] > yy:
+            b -= 1
+            steps += 1
+        if steps == 3:
+            b = np.searchsorted(u, yy, side="right") - 1
         if b < 0 or b >= n_slab:  # below or above every vertex (or on the top one): no edge crossed
             continue
         inside = False
