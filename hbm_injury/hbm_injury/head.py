@@ -60,9 +60,10 @@ def hic_windows(time_s: np.ndarray, accel_g: np.ndarray, max_windows_s: Sequence
     lo = min(r[0] for r in ranges)
     w_max = max(windows)
     di, starts = _lag_maxima_of(cum[lo : min(n, max(r[1] for r in ranges) + w_max + 1)], w_max)
+    vals = _lag_values(di, dt)  # HIC of each lag's best window: a window takes the best of its own lags
     out = []
     for w in windows:
-        best, bi, bl = _best_lag(di[:w], starts[:w], dt)
+        best, bi, bl = _best_lag(vals[:w], starts[:w])
         bi += lo
         out.append(HicResult(0.0, float(t[0]), float(t[0])) if bl == 0 else
                    HicResult(float(best), float(t[bi]), float(t[bi + bl])))
@@ -139,15 +140,16 @@ def _candidate_starts(a: np.ndarray, cum: np.ndarray, dt: float, w: int) -> tupl
     For a window of length T <= W starting at i, the integral is at most T * M_i with M_i = max a over
     [i, i + W], so HIC <= T * M_i^2.5 <= W * M_i^2.5. The best window of the full length W is an achieved value
     H_lb <= HIC; a start with W * max(M_i, 0)^2.5 < H_lb cannot hold the maximum (nor tie with it). Exact.
-    The bound is increasing in M_i, so a start passes exactly when its window [i, i + W] holds a sample j that
-    passes alone (W * max(a_j, 0)^2.5 >= H_lb): the starts from the first such j - W to the last such j.
+    The bound rises with M_i, so a start passes exactly when its window [i, i + W] holds a sample j with
+    a_j >= (H_lb / W)^0.4: the starts from the first such j - W to the last such j.
     """
     n = a.size
     d_full = cum[w:] - cum[: n - w]
     h_lb = w * dt * (max(float(d_full.max()), 0.0) / (w * dt)) ** 2.5
     if not h_lb > 0.0:
         return 0, n - 1
-    reach = np.flatnonzero(w * dt * np.maximum(a, 0.0) ** 2.5 >= h_lb * (1.0 - 1e-12))  # margin for rounding
+    level = (h_lb * (1.0 - 1e-12) / (w * dt)) ** 0.4  # relative margin for rounding in the bound
+    reach = np.flatnonzero(a >= level)
     return max(0, int(reach[0]) - w), int(reach[-1])
 
 
@@ -156,7 +158,7 @@ def _lag_search(cum: np.ndarray, dt: float, w: int) -> tuple[float, int, int]:
     (value, start index, lag in samples); the first best start per lag and the shortest lag of the best value,
     as a scan over starts and lags would find them."""
     di, starts = _lag_maxima_of(cum, w)
-    return _best_lag(di, starts, dt)
+    return _best_lag(_lag_values(di, dt), starts)
 
 
 def _lag_maxima_of(cum: np.ndarray, w: int) -> tuple[np.ndarray, np.ndarray]:
@@ -167,17 +169,21 @@ def _lag_maxima_of(cum: np.ndarray, w: int) -> tuple[np.ndarray, np.ndarray]:
     return _lag_maxima(cum, w) if kernel is None else kernel(cum, w)
 
 
-def _best_lag(di: np.ndarray, starts: np.ndarray, dt: float) -> tuple[float, int, int]:
-    """(HIC, start, lag) of the best lag, given the per-lag maxima `di` (g*s) and their starts of the lags 1..len:
-    HIC(L) = L dt (di / (L dt))^2.5; the shortest lag of the highest value; (0, 0, 0) when no window has a positive
-    integral."""
-    lags = np.arange(1, di.size + 1)
-    lengths = lags * dt
+def _lag_values(di: np.ndarray, dt: float) -> np.ndarray:
+    """HIC(L) = L dt (di / (L dt))^2.5 of the lags L = 1..len(di) from their best integrals `di` (g*s); 0 where the
+    integral is not positive."""
+    lengths = np.arange(1, di.size + 1) * dt
     with np.errstate(invalid="ignore"):
-        vals = np.where(di > 0.0, lengths * (np.maximum(di, 0.0) / lengths) ** 2.5, 0.0)
+        vals: np.ndarray = np.where(di > 0.0, lengths * (np.maximum(di, 0.0) / lengths) ** 2.5, 0.0)
+    return vals
+
+
+def _best_lag(vals: np.ndarray, starts: np.ndarray) -> tuple[float, int, int]:
+    """(HIC, start, lag) of the best lag from the lag values `vals` of the lags 1..len and their starts: the shortest
+    lag of the highest value; (0, 0, 0) when no window has a positive integral."""
     k = int(vals.argmax())  # the shortest lag of the highest value
     best = float(vals[k])
-    return (best, int(starts[k]), int(lags[k])) if best > 0.0 else (0.0, 0, 0)
+    return (best, int(starts[k]), k + 1) if best > 0.0 else (0.0, 0, 0)
 
 
 def _lag_maxima(cum: np.ndarray, w: int) -> tuple[np.ndarray, np.ndarray]:
