@@ -77,7 +77,7 @@ def evaluate(channels: Mapping[str, Any], sample_rate_hz: float, subject_id: str
                 params[key] = value
     specs = CRITERIA if criteria is None else tuple(criterion(name) for name in criteria)
     used = {c: arrays[c] for spec in specs for c in spec.channels if c in arrays}  # the channels in use, stacked once
-    samples = np.stack(list(used.values())) if used else np.empty((0, n))
+    samples = np.array(list(used.values()), dtype=float) if used else np.empty((0, n))  # rows of one length n
     table = ChannelTable({c: i for i, c in enumerate(used)}, samples)
     finite = _all_finite(used, table.samples)
     ctx = EvalContext(arrays, float(sample_rate_hz), _run_time(n, float(sample_rate_hz)), subject_id, params,
