@@ -23,6 +23,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from hbm_injury import cfc_filter
+from hbm_injury.cfc_filter import cfc_filter_rows
 from hbm_injury.errors import InjuryError
 
 from .content_cache import cached_by_content
@@ -79,6 +80,17 @@ def _channel(channels: Mapping[str, ArrayLike], axis: AxisSpec, t: NDArray[np.fl
         parts = [_channel(channels, AxisSpec(channel=c, quantity=axis.quantity, unit=axis.unit, to_si=1.0,
                                              sign=1.0, cfc=axis.cfc), t) for c in axis.components]
         return np.sqrt(np.sum(np.square(parts), axis=0)) * axis.sign
+    arr = _raw_channel(channels, axis, t)
+    if axis.cfc is not None:
+        try:
+            arr = cfc_filter(arr, 1.0 / float(t[1] - t[0]), axis.cfc)
+        except InjuryError as exc:
+            raise SignalError(f"channel {axis.channel}: CFC {axis.cfc:g} filter failed ({exc})") from exc
+    return arr * axis.sign
+
+
+def _raw_channel(channels: Mapping[str, ArrayLike], axis: AxisSpec, t: NDArray[np.float64]) -> NDArray[np.float64]:
+    """The run's samples of a single-channel axis, validated (present, finite, one per time sample)."""
     code = axis.channel
     if code is None:
         raise SignalError("corridor axis without channel")
@@ -87,12 +99,22 @@ def _channel(channels: Mapping[str, ArrayLike], axis: AxisSpec, t: NDArray[np.fl
     arr = as_signal(channels[code], f"channel {code}")
     if arr.size != t.size:
         raise SignalError(f"channel {code}: {arr.size} samples, time_s has {t.size}")
-    if axis.cfc is not None:
+    return arr
+
+
+def _channels(channels: Mapping[str, ArrayLike], axes: tuple[AxisSpec, ...], t: NDArray[np.float64]
+              ) -> list[NDArray[np.float64]]:
+    """:func:`_channel` of each axis. Single-channel axes that all name a CFC class are filtered in one
+    ``cfc_filter_rows`` call (row r equals cfc_filter of channel r bit for bit); on any failure the axes are
+    done one by one, which raises the error :func:`_channel` gives in that order."""
+    if len(axes) > 1 and all(a.cfc is not None and not a.components for a in axes):
         try:
-            arr = cfc_filter(arr, 1.0 / float(t[1] - t[0]), axis.cfc)
-        except InjuryError as exc:
-            raise SignalError(f"channel {code}: CFC {axis.cfc:g} filter failed ({exc})") from exc
-    return arr * axis.sign
+            raw = np.stack([_raw_channel(channels, a, t) for a in axes])
+            rows = cfc_filter_rows(raw, 1.0 / float(t[1] - t[0]), [float(a.cfc) for a in axes if a.cfc is not None])
+            return [row * a.sign for row, a in zip(rows, axes, strict=True)]
+        except (SignalError, InjuryError):
+            pass
+    return [_channel(channels, a, t) for a in axes]
 
 
 def _failed(entry: CorridorEntry, source: str, reason: str) -> list[RatingResult]:
@@ -188,7 +210,10 @@ class _Signals:
 
 def _rate_entry(entry: CorridorEntry, ref: ReferenceCurves, source: str, t: NDArray[np.float64],
                 channels: Mapping[str, ArrayLike]) -> list[RatingResult]:
-    y = _channel(channels, entry.y, t)
+    if entry.kind == "cross_plot":
+        y, x = _channels(channels, (entry.y, entry.x), t)
+    else:
+        y = _channel(channels, entry.y, t)
     out: list[RatingResult] = []
 
     def add(method: str, subs: dict[str, float], overall: float, grade: str = "") -> None:
@@ -197,7 +222,6 @@ def _rate_entry(entry: CorridorEntry, ref: ReferenceCurves, source: str, t: NDAr
 
     rx, ry = ref.mean
     if entry.kind == "cross_plot":
-        x = _channel(channels, entry.x, t)
         start = int(np.argmax(x >= rx[0])) if np.any(x >= rx[0]) else 0
         cx, cy = truncate_unloading(x[start:], y[start:], float(ry[-1]))
         if cx.size < 10:

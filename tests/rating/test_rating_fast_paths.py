@@ -211,3 +211,31 @@ def test_wifac_equals_the_formula_bit_for_bit(shared_dir: Path) -> None:
     for f, g in pairs:
         assert wifac(f, g) == formula(f, g)
     assert 0.5 < wifac(rys, cys) < 1.0 and wifac(rys, -cys) == 0.0
+
+
+def test_cross_plot_channels_filtered_together_equal_one_by_one(lebarbe_run: Any) -> None:
+    """_channels (both axes through one cfc_filter_rows call) against _channel per axis: the same arrays bit for
+    bit, and on broken input the same error in the same order (y axis first)."""
+    from hbm_rating.errors import SignalError
+    from hbm_rating.rate_run import _channels
+
+    entry = corridors_for_case("thorax_frontal_lebarbe2012_6_7")[0]
+    t, ch = lebarbe_run.time_s, dict(lebarbe_run.channels)
+    axes = (entry.y, entry.x)
+    for got, want in zip(_channels(ch, axes, t), [_channel(ch, a, t) for a in axes], strict=True):
+        np.testing.assert_array_equal(got, want)
+
+    def error(fn: Any, *args: Any) -> str:
+        with pytest.raises(SignalError) as info:
+            fn(*args)
+        return str(info.value)
+
+    def one_by_one(chans: dict[str, np.ndarray], tt: np.ndarray) -> list[np.ndarray]:
+        return [_channel(chans, a, tt) for a in axes]
+
+    broken = [({k: v for k, v in ch.items() if k != entry.x.channel}, t),  # x missing
+              ({**ch, entry.y.channel: ch[entry.y.channel][:-1]}, t),  # y one sample short
+              (ch, np.arange(t.size) * 0.1)]  # 10 Hz: no CFC 180 filter (the y channel fails first)
+    for chans, tt in broken:
+        assert error(_channels, chans, axes, tt) == error(one_by_one, chans, tt)
+    assert "11CHSTIMSPHBDSX0 missing" in error(_channels, broken[0][0], axes, t)
