@@ -1,4 +1,5 @@
-"""Optional numba compilation of the rating's inner loops (DTW, point-in-polygon).
+"""Optional numba compilation of the rating's inner loops (DTW, lagged sums and the best lag, smoothed
+derivative, corridor scores, point-in-polygon).
 
 ``compiled(kernel)`` returns the kernel compiled by ``numba.njit`` (cached on disk, compiled on first
 call), or None when numba is not installed or ``HBM_RATING_NO_NUMBA`` is set; callers then use their

@@ -167,8 +167,9 @@ class _Axis:
         return self._checked
 
 
-# check_uniform_time of an axis, once per content: the axes rated here are the same for every run (the arc
-# lengths of a cross-plot, the reference times of a time history)
+# check_uniform_time of an axis, once per content: the axes rated here repeat from run to run (the arc lengths
+# of a cross-plot are always the same; the reference times of a time history depend on the reference and on the
+# run's time span only)
 _uniform_step = cached_by_content(maxsize=64)(check_uniform_time)
 
 
