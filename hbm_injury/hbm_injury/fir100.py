@@ -18,6 +18,7 @@ from scipy.signal import freqz, remez
 from .cfc_filter import cfc_filter
 from .data import load_yaml, require
 from .errors import DataFileError, InvalidParameterError, InvalidSignalError
+from .signals import all_finite
 
 __all__ = ["fir100_spec", "fir100_coefficients", "fir100_response_db", "fir100_filter", "fir100_after_prefilter"]
 
@@ -131,7 +132,7 @@ def _check(signal: np.ndarray, sample_rate_hz: float) -> np.ndarray:
     x = np.asarray(signal, dtype=float)
     if x.ndim != 1:
         raise InvalidSignalError(f"signal must be 1-D, got shape {x.shape}")
-    if not np.all(np.isfinite(x)):
+    if not all_finite(x):
         raise InvalidSignalError("signal contains NaN or Inf samples")
     if not (isinstance(sample_rate_hz, (int, float)) and math.isfinite(sample_rate_hz) and sample_rate_hz > 0):
         raise InvalidParameterError(f"sample_rate_hz must be a finite number > 0, got {sample_rate_hz!r}")

@@ -10,7 +10,7 @@ import numpy as np
 from .errors import InvalidParameterError, InvalidSignalError
 
 __all__ = ["G0", "to_g", "to_mps2", "resultant", "derivative", "derivative_5pt", "cumulative_integral",
-           "check_signal", "check_time", "time_vector", "UniformTime", "uniform_time"]
+           "all_finite", "check_signal", "check_time", "time_vector", "UniformTime", "uniform_time"]
 
 G0 = 9.80665  # m/s^2, standard gravity (CGPM 1901; ISO 80000-3)
 
@@ -34,9 +34,17 @@ def check_signal(x: object, name: str, n: int | None = None, min_len: int = 2) -
         raise InvalidSignalError(f"{name} has {arr.size} samples, expected {n}")
     if arr.size < min_len:
         raise InvalidSignalError(f"{name} needs at least {min_len} samples, got {arr.size}")
-    if not np.isfinite(arr).all():
+    if not all_finite(arr):
         raise InvalidSignalError(f"{name} contains NaN or Inf samples")
     return arr
+
+
+def all_finite(x: np.ndarray) -> bool:
+    """Whether every sample of the 1-D float array `x` is finite. The sum of squares x.x is finite only then
+    (squares do not cancel, NaN and Inf carry through), and one dot product is cheaper than an element-wise test;
+    only a sum that overflows (samples beyond ~1e154) or a real NaN/Inf is looked at sample by sample. (np.vdot:
+    unlike ndarray.dot it does not warn when the sum overflows.)"""
+    return math.isfinite(np.vdot(x, x)) or bool(np.isfinite(x).all())
 
 
 class UniformTime(np.ndarray):

@@ -74,6 +74,23 @@ def test_resultant_equals_the_norm_of_the_stacked_components() -> None:
         np.testing.assert_allclose(hi.resultant(comps), np.linalg.norm(np.stack(comps), axis=0), rtol=1e-15)
 
 
+def test_all_finite_is_the_element_wise_test() -> None:
+    """signals.all_finite (a dot product first) answers as np.isfinite(x).all(): NaN/+-Inf anywhere, huge finite
+    samples whose squares overflow, an empty array, non-contiguous views."""
+    from hbm_injury.signals import all_finite
+
+    rng = np.random.default_rng(13)
+    for size in (0, 1, 2, 241, 1501):
+        for poison in (None, np.nan, np.inf, -np.inf, 1e200, -1.7e308):
+            x = rng.normal(size=size)
+            if poison is not None and size:
+                x[int(rng.integers(size))] = poison
+            for view in (x, x[::2], x[::-1]):
+                assert all_finite(view) is bool(np.isfinite(view).all()), (size, poison)
+    with pytest.raises(InvalidSignalError, match="x contains NaN or Inf"):
+        hi.signals.check_signal(np.array([1.0, np.inf, -np.inf]), "x")
+
+
 def test_curve_label() -> None:
     assert curve_label("hic15_ais3_nhtsa").startswith("hic15_ais3_nhtsa: NHTSA 1999")
     with pytest.raises(InvalidParameterError, match="unknown risk curve"):
