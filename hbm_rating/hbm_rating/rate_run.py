@@ -223,7 +223,8 @@ def _rate_entry(entry: CorridorEntry, ref: ReferenceCurves, source: str, t: NDAr
 
     rx, ry = ref.mean
     if entry.kind == "cross_plot":
-        start = int(np.argmax(x >= rx[0])) if np.any(x >= rx[0]) else 0
+        reached = x >= rx[0]
+        start = int(np.argmax(reached)) if reached.any() else 0
         cx, cy = truncate_unloading(x[start:], y[start:], float(ry[-1]))
         if cx.size < 10:
             raise SignalError(f"{entry.signal}: fewer than 10 samples of the run within the reference span")
