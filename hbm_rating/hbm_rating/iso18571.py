@@ -249,14 +249,20 @@ def iso18571_validated(dt: float, r: NDArray[np.float64], c: NDArray[np.float64]
     radius = int(math.ceil(float(p["dtw_window"]) * m)) - 1
     ic, ir = dtw_warp(c_s, r_s, radius)
     # the phase search only accepts windows where the reference varies, so these sums are > 0
-    r_w = r_s[ir]
-    e_mag = float(np.sum(np.abs(c_s[ic] - r_w))) / float(np.sum(np.abs(r_w)))
+    r_w, c_w = r_s[ir], c_s[ic]  # the warped pair (new arrays: the sums below work in place)
+    np.subtract(c_w, r_w, out=c_w)
+    np.abs(c_w, out=c_w)
+    np.abs(r_w, out=r_w)
+    e_mag = float(c_w.sum()) / float(r_w.sum())  # sum|c_w - r_w| / sum|r_w|
     e_m = _error_score(e_mag, float(p["max_magnitude_error"]), float(p["magnitude_exponent"]))
 
     pts = int(p["slope_smoothing_points"])
     dc = smoothed_derivative(c_s, dt, pts)
     dr = smoothed_derivative(r_s, dt, pts)
-    e_slope = float(np.sum(np.abs(dc - dr))) / float(np.sum(np.abs(dr)))
+    np.subtract(dc, dr, out=dc)
+    np.abs(dc, out=dc)
+    np.abs(dr, out=dr)
+    e_slope = float(dc.sum()) / float(dr.sum())  # sum|dc - dr| / sum|dr|
     e_s = _error_score(e_slope, float(p["max_slope_error"]), float(p["slope_exponent"]))
 
     w = p["weights"]
