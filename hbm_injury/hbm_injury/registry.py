@@ -265,13 +265,13 @@ def _tti_signals(ctx: EvalContext) -> tuple[str, np.ndarray, np.ndarray]:
 def _make_tti_signals(ctx: EvalContext) -> tuple[str, np.ndarray, np.ndarray]:
     t12 = to_g(ctx.fir100(T12_AY))
     side = struck_side(t12)
-    ribs = np.vstack([to_g(ctx.fir100(code)) for code in RIB_AY[side]])
+    ribs = np.array([to_g(ctx.fir100(code)) for code in RIB_AY[side]])
     return side, ribs, t12
 
 
 def _tti(ctx: EvalContext) -> dict[str, Any]:
     side, ribs, t12 = _tti_signals(ctx)
-    j, i = np.unravel_index(int(np.abs(ribs).argmax()), ribs.shape)
+    j, i = divmod(int(np.abs(ribs).argmax()), ribs.shape[1])  # rib (row) and sample of the peak
     return dict(value=thorax.tti_d(ribs, t12), time=float(i / FIR100_RATE_HZ),
                 limits=_lim(tti_4door_g=limits()["tti_fmvss214_4door_g"]["value"],
                             tti_2door_g=limits()["tti_fmvss214_2door_g"]["value"]),

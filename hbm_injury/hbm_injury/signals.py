@@ -121,7 +121,11 @@ def derivative_5pt(x: np.ndarray, dt: float) -> np.ndarray:
     if d.ndim != 1 or d.size < 5:
         return np.gradient(d, dt, edge_order=2) if d.size >= 3 else np.gradient(d, dt)
     v = np.empty(d.size)
-    v[2:-2] = (8.0 * (d[3:-1] - d[1:-3]) - (d[4:] - d[:-4])) / (12.0 * dt)
+    inner = v[2:-2]  # (8 (D(t+1) - D(t-1)) - (D(t+2) - D(t-2))) / (12 dt), in place
+    np.subtract(d[3:-1], d[1:-3], out=inner)
+    inner *= 8.0
+    inner -= d[4:] - d[:-4]
+    inner /= 12.0 * dt
     # the four end samples as np.gradient(d, dt, edge_order=2) gives them (its expressions, in its order)
     v[1] = (d[2] - d[0]) / (2.0 * dt)
     v[-2] = (d[-1] - d[-3]) / (2.0 * dt)

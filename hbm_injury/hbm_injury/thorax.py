@@ -13,7 +13,7 @@ import numpy as np
 from .data import load_yaml
 from .errors import InvalidParameterError, InvalidSignalError
 from .results import PeakResult
-from .signals import check_signal, check_time, derivative_5pt
+from .signals import all_finite, check_signal, check_time, derivative_5pt
 
 __all__ = ["peak_deflection", "compression", "viscous_criterion", "vc_series", "tti", "tti_d", "cihalova_ais",
            "rib_fracture_ais", "kent2003_c50"]
@@ -50,7 +50,11 @@ def vc_series(time_s: np.ndarray, deflection_m: np.ndarray, depth_m: float, scal
     d = check_signal(deflection_m, "deflection_m", n=t.size, min_len=5)
     depth = _positive("depth_m", depth_m)
     sf = _positive("scale", scale)
-    return sf * derivative_5pt(d, dt) * d / depth
+    vc = derivative_5pt(d, dt)  # SF * dD/dt * D / D0, in place
+    vc *= sf
+    vc *= d
+    vc /= depth
+    return vc
 
 
 def viscous_criterion(time_s: np.ndarray, deflection_m: np.ndarray, depth_m: float,
@@ -81,7 +85,7 @@ def tti_d(rib_accel_g: np.ndarray, t12_accel_g: np.ndarray) -> float:
     the upper and lower rib: pass both, e.g. stacked), G_LS = peak |lateral acceleration| (g) of the lower spine
     (T12); FMVSS 214 (49 CFR 571.214) after Eppinger et al. 1984, both FIR100-filtered by the caller."""
     rib = np.asarray(rib_accel_g, dtype=float)
-    if rib.size == 0 or not np.all(np.isfinite(rib)):
+    if rib.size == 0 or not all_finite(rib.ravel()):
         raise InvalidSignalError(f"rib_accel_g must be non-empty and finite, got shape {rib.shape}")
     t12 = check_signal(t12_accel_g, "t12_accel_g", min_len=1)
     return 0.5 * (float(np.abs(rib).max()) + float(np.abs(t12).max()))

@@ -55,6 +55,18 @@ def test_vc_of_quadratic_deflection() -> None:
     assert r.time == pytest.approx(t[-1])
 
 
+def test_vc_series_is_the_formula_on_the_5pt_derivative() -> None:
+    """vc_series = SF * derivative_5pt(D, dt) * D / D0 evaluated left to right, bit for bit (in place inside)."""
+    from hbm_injury.signals import derivative_5pt
+
+    rng = np.random.default_rng(21)
+    t = np.arange(700) / FS
+    d = np.cumsum(rng.normal(0.0, 1e-4, t.size))
+    dt = float(np.diff(t).mean())  # the step check_time gives
+    for sf, d0 in ((1.3, 0.229), (1.0, 0.17)):
+        np.testing.assert_array_equal(vc_series(t, d, d0, sf), sf * derivative_5pt(d, dt) * d / d0)
+
+
 def test_peak_deflection_and_compression() -> None:
     t, d = sine_deflection(0.05, 2 * math.pi * 10, 0.05)
     assert peak_deflection(t, d).value == pytest.approx(0.05, rel=1e-6)
