@@ -7,8 +7,8 @@ maximum of the cumulative-integral difference I[i+L] - I[i] (HIC is increasing i
 length); the lags are searched in cache-sized blocks of a (lags x starts) array, O(n * W/dt) in numpy. Starts
 that provably cannot hold the maximum (a bound from the window's peak acceleration against the best window of the
 full length) are left out first, which leaves the same value and window. With numba (jit.py) the per-lag maxima
-come from a compiled loop over starts and lags instead of the blocks: the same differences, the same first best
-start per lag, so the same value and window.
+come from a compiled loop over starts and lags instead of the blocks: the same differences, so the same maxima.
+The start of the best window is the first start whose integral at the best lag is that lag's maximum.
 """
 
 from __future__ import annotations
@@ -59,11 +59,11 @@ def hic_windows(time_s: np.ndarray, accel_g: np.ndarray, max_windows_s: Sequence
     ranges = [_candidate_starts(a, cum, dt, w) for w in windows]
     lo = min(r[0] for r in ranges)
     w_max = max(windows)
-    di, starts = _lag_maxima_of(cum[lo : min(n, max(r[1] for r in ranges) + w_max + 1)], w_max)
-    vals = _lag_values(di, dt)  # HIC of each lag's best window: a window takes the best of its own lags
+    seg = cum[lo : min(n, max(r[1] for r in ranges) + w_max + 1)]
+    vals = _lag_values(_lag_maxima_of(seg, w_max), dt)  # HIC of each lag's best window
     out = []
-    for w in windows:
-        best, bi, bl = _best_lag(vals[:w], starts[:w])
+    for w in windows:  # each window takes the best of its own lags
+        best, bi, bl = _best_lag(vals[:w], seg)
         bi += lo
         out.append(HicResult(0.0, float(t[0]), float(t[0])) if bl == 0 else
                    HicResult(float(best), float(t[bi]), float(t[bi + bl])))
@@ -155,18 +155,18 @@ def _candidate_starts(a: np.ndarray, cum: np.ndarray, dt: float, w: int) -> tupl
 
 def _lag_search(cum: np.ndarray, dt: float, w: int) -> tuple[float, int, int]:
     """Exhaustive HIC search over every start of `cum` (cumulative integral, g*s) and every lag 1..w samples:
-    (value, start index, lag in samples); the first best start per lag and the shortest lag of the best value,
-    as a scan over starts and lags would find them."""
-    di, starts = _lag_maxima_of(cum, w)
-    return _best_lag(_lag_values(di, dt), starts)
+    (value, start index, lag in samples); the first best start of the shortest lag of the best value, as a scan
+    over starts and lags would find them."""
+    return _best_lag(_lag_values(_lag_maxima_of(cum, w), dt), cum)
 
 
-def _lag_maxima_of(cum: np.ndarray, w: int) -> tuple[np.ndarray, np.ndarray]:
-    """(max_i cum[i + L] - cum[i], its first i) for the lags L = 1..min(w, cum.size - 1): compiled when numba is
-    available (_lag_maxima_kernel), else numpy blocks (_lag_maxima); the same numbers."""
+def _lag_maxima_of(cum: np.ndarray, w: int) -> np.ndarray:
+    """max_i cum[i + L] - cum[i] for the lags L = 1..min(w, cum.size - 1): compiled when numba is available
+    (_lag_maxima_kernel), else numpy blocks (_lag_maxima); the same numbers."""
     w = min(w, cum.size - 1)
     kernel = compiled(_lag_maxima_kernel)
-    return _lag_maxima(cum, w) if kernel is None else kernel(cum, w)
+    maxima: np.ndarray = _lag_maxima(cum, w) if kernel is None else kernel(cum, w)
+    return maxima
 
 
 def _lag_values(di: np.ndarray, dt: float) -> np.ndarray:
@@ -178,44 +178,42 @@ def _lag_values(di: np.ndarray, dt: float) -> np.ndarray:
     return vals
 
 
-def _best_lag(vals: np.ndarray, starts: np.ndarray) -> tuple[float, int, int]:
-    """(HIC, start, lag) of the best lag from the lag values `vals` of the lags 1..len and their starts: the shortest
-    lag of the highest value; (0, 0, 0) when no window has a positive integral."""
+def _best_lag(vals: np.ndarray, cum: np.ndarray) -> tuple[float, int, int]:
+    """(HIC, start, lag) of the best lag from the lag values `vals` of the lags 1..len over the starts of `cum`: the
+    shortest lag of the highest value and the first start whose integral at that lag is the lag's maximum;
+    (0, 0, 0) when no window has a positive integral."""
     k = int(vals.argmax())  # the shortest lag of the highest value
     best = float(vals[k])
-    return (best, int(starts[k]), k + 1) if best > 0.0 else (0.0, 0, 0)
+    if not best > 0.0:
+        return 0.0, 0, 0
+    lag = k + 1
+    return best, int((cum[lag:] - cum[:-lag]).argmax()), lag  # argmax: the first start of the maximum
 
 
-def _lag_maxima(cum: np.ndarray, w: int) -> tuple[np.ndarray, np.ndarray]:
-    """(max_i cum[i + L] - cum[i], its first i) for every lag L = 1..w (w <= cum.size - 1), in numpy: lags are
-    taken a few at a time so a block of the (lags x starts) array stays in cache."""
+def _lag_maxima(cum: np.ndarray, w: int) -> np.ndarray:
+    """max_i cum[i + L] - cum[i] for every lag L = 1..w (w <= cum.size - 1), in numpy: lags are taken a few at a time
+    so a block of the (lags x starts) array stays in cache."""
     n = cum.size
     # d[L-1, i] = cum[i + L] - cum[i] for lags L = 1..w; starts past the end (i + L > n - 1) get -inf.
     padded = np.concatenate((cum, np.full(w, -np.inf)))
     shifted = np.lib.stride_tricks.sliding_window_view(padded, n)
-    starts = np.empty(w, dtype=np.intp)
     di = np.empty(w)
     rows = max(1, HIC_BLOCK_VALUES // n)
     for k0 in range(0, w, rows):
-        d = shifted[k0 + 1 : min(w, k0 + rows) + 1] - cum
-        best_i = np.argmax(d, axis=1)  # first best start per lag, as a scan over i would find it
-        starts[k0 : k0 + best_i.size] = best_i
-        di[k0 : k0 + best_i.size] = d[np.arange(best_i.size), best_i]
-    return di, starts
+        block = shifted[k0 + 1 : min(w, k0 + rows) + 1] - cum
+        di[k0 : k0 + block.shape[0]] = block.max(axis=1)
+    return di
 
 
-def _lag_maxima_kernel(cum: np.ndarray, w: int) -> tuple[np.ndarray, np.ndarray]:
+def _lag_maxima_kernel(cum: np.ndarray, w: int) -> np.ndarray:
     """:func:`_lag_maxima` as a loop over starts i with the lags inside (compiled by numba: the inner loop over L
-    is a vector operation); a strictly greater difference replaces the best, so each lag keeps its first best
-    start."""
+    is a vector operation)."""
     n = cum.size
     di = np.full(w, -np.inf)
-    starts = np.zeros(w, dtype=np.intp)
     for i in range(n - 1):
         ci = cum[i]
         for j in range(min(w, n - 1 - i)):  # lag j + 1
             d = cum[i + 1 + j] - ci
-            better = d > di[j]
-            di[j] = d if better else di[j]
-            starts[j] = i if better else starts[j]
-    return di, starts
+            if d > di[j]:
+                di[j] = d
+    return di

@@ -142,14 +142,13 @@ def test_hic_lag_maxima_compiled_equal_numpy(runs: list[tuple[str, dict[str, np.
     kernel = jit.compiled(head._lag_maxima_kernel)
     assert kernel is not None
     for cum, w in _lag_cases(runs):
-        ref_d, ref_i = head._lag_maxima(cum, w)
-        got_d, got_i = kernel(cum, w)
-        np.testing.assert_array_equal(got_d, ref_d)
-        np.testing.assert_array_equal(got_i, ref_i)
-        plain_d, plain_i = head._lag_maxima_kernel(cum[:200], min(w, 60))  # the kernel's source as Python
-        ref_d, ref_i = head._lag_maxima(cum[:200], min(w, 60))
-        np.testing.assert_array_equal(plain_d, ref_d)
-        np.testing.assert_array_equal(plain_i, ref_i)
+        np.testing.assert_array_equal(kernel(cum, w), head._lag_maxima(cum, w))
+        # the kernel's source run as plain Python on a shorter piece
+        short, w_short = cum[:200], min(w, 60, cum.size - 1)
+        np.testing.assert_array_equal(head._lag_maxima_kernel(short, w_short), head._lag_maxima(short, w_short))
+        # and both against the definition, lag by lag
+        for lag in (1, 2, w // 2, w):
+            assert head._lag_maxima(cum, w)[lag - 1] == (cum[lag:] - cum[:-lag]).max()
 
 
 def test_hic_with_and_without_numba(runs: list[tuple[str, dict[str, np.ndarray], float]],
