@@ -10,7 +10,18 @@ from collections.abc import Iterator
 import numpy as np
 import pytest
 
-from hbm_injury import CRITERIA, InvalidParameterError, InvalidSignalError, cfc_filter, evaluate, head, hic, jit
+from hbm_injury import (
+    CRITERIA,
+    InvalidParameterError,
+    InvalidSignalError,
+    cfc_filter,
+    evaluate,
+    head,
+    hic,
+    jit,
+    neck,
+    nij,
+)
 from hbm_injury.cfc_filter import _rows_kernel, cfc_filter_rows
 from hbm_injury.registry import HEAD_AC
 from hbm_injury.signals import cumulative_integral, resultant, to_g
@@ -165,4 +176,41 @@ def test_hic_with_and_without_numba(runs: list[tuple[str, dict[str, np.ndarray],
     finally:
         monkeypatch.delenv(jit.NO_NUMBA_ENV)
         jit.forget()
+    assert fast == plain
+
+
+def test_nij_kernel_equals_numpy(runs: list[tuple[str, dict[str, np.ndarray], float]],
+                                 monkeypatch: pytest.MonkeyPatch) -> None:
+    """Nij's compiled sample loop against its numpy form: real upper-neck loads (CFC 600), random loads with zeros
+    (Fz = 0 is tension, My = 0 flexion), loads in one quadrant only; and nij() with and without numba when a
+    value overflows (the kernel hands such records to the numpy form)."""
+    pytest.importorskip("numba")
+    jit.forget()
+    kernel = jit.compiled(neck._nij_kernel)
+    assert kernel is not None
+    ints = (6806.0, 6160.0, 310.0, 135.0)
+    rng = np.random.default_rng(17)
+    loads = [(cfc_filter(ch["11NECKUP00HBFOZ0"], fs, 600), cfc_filter(ch["11NECKUP00HBMOY0"], fs, 600))
+             for _, ch, fs in runs if "11NECKUP00HBFOZ0" in ch]
+    fz, my = rng.normal(0.0, 3000.0, 900), rng.normal(0.0, 100.0, 900)
+    fz[::40], my[::55] = 0.0, 0.0
+    loads += [(fz, my), (np.abs(fz), np.abs(my)), (-np.abs(fz) - 1.0, my), (np.zeros(5), np.zeros(5))]
+    for f, m in loads:
+        # compiled on the whole record, the kernel's source as plain Python on its first 300 samples
+        for got, ref in ((kernel(f, m, *ints), neck._nij_numpy(f, m, *ints)),
+                         (neck._nij_kernel(f[:300], m[:300], *ints), neck._nij_numpy(f[:300], m[:300], *ints))):
+            assert got[:2] == ref[:2]
+            assert list(got[2]) == list(ref[2]) and list(got[3]) == list(ref[3])
+    t = np.arange(fz.size) / 10000.0
+    tiny = {"tension": 1e-300, "compression": 6160.0, "flexion": 310.0, "extension": 1e-300}
+    assert kernel(fz * 1e10, my, 1e-300, 6160.0, 310.0, 1e-300)[0] == -1  # Inf values: left to numpy
+    with np.errstate(over="ignore", invalid="ignore"):
+        fast = repr(nij(t, fz * 1e10, my, tiny))
+        monkeypatch.setenv(jit.NO_NUMBA_ENV, "1")
+        jit.forget()
+        try:
+            plain = repr(nij(t, fz * 1e10, my, tiny))
+        finally:
+            monkeypatch.delenv(jit.NO_NUMBA_ENV)
+            jit.forget()
     assert fast == plain
