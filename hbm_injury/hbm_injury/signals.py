@@ -8,6 +8,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from .errors import InvalidParameterError, InvalidSignalError
+from .jit import compiled
 
 __all__ = ["G0", "to_g", "to_mps2", "resultant", "derivative", "derivative_5pt", "cumulative_integral",
            "all_finite", "check_signal", "check_time", "time_vector", "UniformTime", "uniform_time"]
@@ -135,9 +136,29 @@ def derivative_5pt(x: np.ndarray, dt: float) -> np.ndarray:
 
 
 def cumulative_integral(x: np.ndarray, dt: float) -> np.ndarray:
-    """Cumulative trapezoidal integral of x (sampled every dt s), starting at 0; same length as x."""
+    """Cumulative trapezoidal integral of x (sampled every dt s), starting at 0; same length as x. Compiled when
+    numba is available (jit.py): the same sum, step by step in the same order as numpy's cumsum."""
     x = np.asarray(x, dtype=float)
+    kernel = compiled(_cumulative_kernel) if x.ndim == 1 and x.size else None
+    if kernel is not None:
+        result: np.ndarray = kernel(x, float(dt))
+        return result
     out = np.empty_like(x)
     out[0] = 0.0
     np.cumsum(0.5 * dt * (x[1:] + x[:-1]), out=out[1:])
+    return out
+
+
+def _cumulative_kernel(x: np.ndarray, dt: float) -> np.ndarray:
+    """cumulative_integral sample by sample: out[k] = out[k-1] + (0.5 dt)(x[k] + x[k-1]), out[1] the first term
+    itself (as cumsum starts), out[0] = 0."""
+    out = np.empty(x.size)
+    out[0] = 0.0
+    h = 0.5 * dt
+    if x.size > 1:
+        acc = h * (x[1] + x[0])
+        out[1] = acc
+        for k in range(2, x.size):
+            acc = acc + h * (x[k] + x[k - 1])
+            out[k] = acc
     return out

@@ -214,3 +214,28 @@ def test_nij_kernel_equals_numpy(runs: list[tuple[str, dict[str, np.ndarray], fl
             monkeypatch.delenv(jit.NO_NUMBA_ENV)
             jit.forget()
     assert fast == plain
+
+
+def test_cumulative_integral_compiled_equals_numpy(runs: list[tuple[str, dict[str, np.ndarray], float]],
+                                                   monkeypatch: pytest.MonkeyPatch) -> None:
+    """The compiled cumulative trapezoid equals the numpy cumsum form bit for bit (signs of zero too): real
+    channels, random records of 1..300 samples with leading -0.0, strided views."""
+    pytest.importorskip("numba")
+    rng = np.random.default_rng(23)
+    records = [ch[c] for _, ch, _ in runs for c in list(ch)[:4]]
+    for _ in range(200):
+        x = rng.normal(size=int(rng.integers(1, 300))) * 10.0 ** rng.uniform(-6, 6)
+        x[:2] = -0.0
+        records += [x, x[::3]]
+    jit.forget()
+    fast = [cumulative_integral(x, 1e-4) for x in records]
+    monkeypatch.setenv(jit.NO_NUMBA_ENV, "1")
+    jit.forget()
+    try:
+        plain = [cumulative_integral(x, 1e-4) for x in records]
+    finally:
+        monkeypatch.delenv(jit.NO_NUMBA_ENV)
+        jit.forget()
+    for got, ref in zip(fast, plain, strict=True):
+        np.testing.assert_array_equal(got, ref)
+        np.testing.assert_array_equal(np.signbit(got), np.signbit(ref))
