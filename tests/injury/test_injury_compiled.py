@@ -21,6 +21,7 @@ from hbm_injury import (
     jit,
     neck,
     nij,
+    vc_series,
 )
 from hbm_injury.cfc_filter import _rows_kernel, cfc_filter_rows
 from hbm_injury.registry import HEAD_AC
@@ -239,3 +240,29 @@ def test_cumulative_integral_compiled_equals_numpy(runs: list[tuple[str, dict[st
     for got, ref in zip(fast, plain, strict=True):
         np.testing.assert_array_equal(got, ref)
         np.testing.assert_array_equal(np.signbit(got), np.signbit(ref))
+
+
+def test_vc_series_compiled_equals_numpy(runs: list[tuple[str, dict[str, np.ndarray], float]],
+                                         monkeypatch: pytest.MonkeyPatch) -> None:
+    """vc_series (compiled 5-point derivative and VC) equals its numpy form bit for bit: the real chest and abdomen
+    deflections (CFC 180) and short random records (5, 6, 7 samples: the end formulas meet)."""
+    pytest.importorskip("numba")
+    rng = np.random.default_rng(29)
+    records = [(cfc_filter(ch[c], fs, 180), fs) for _, ch, fs in runs
+               for c in ("11CHST0000HBDSX0", "11CHST0000HBDSY0", "11ABDO0000HBDSX0") if c in ch]
+    records += [(np.cumsum(rng.normal(0.0, 1e-3, n)), 10000.0) for n in (5, 6, 7, 40)]
+    assert len(records) >= 10
+
+    def series() -> list[np.ndarray]:
+        jit.forget()
+        return [vc_series(np.arange(d.size) / fs, d, 0.229, 1.3) for d, fs in records]
+
+    fast = series()
+    monkeypatch.setenv(jit.NO_NUMBA_ENV, "1")
+    try:
+        plain = series()
+    finally:
+        monkeypatch.delenv(jit.NO_NUMBA_ENV)
+        jit.forget()
+    for got, ref in zip(fast, plain, strict=True):
+        np.testing.assert_array_equal(got, ref)
