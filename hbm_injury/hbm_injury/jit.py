@@ -1,4 +1,5 @@
-"""Optional numba compilation of the criteria's inner loops (batched CFC filter, HIC lag search, Nij).
+"""Optional numba compilation of the criteria's inner loops (batched CFC filter, HIC lag search, cumulative
+integral, Nij, VC series).
 
 ``compiled(kernel)`` returns the kernel compiled by ``numba.njit`` (cached on disk, compiled on first call),
 or None when numba is not installed or ``HBM_INJURY_NO_NUMBA`` is set; callers then use their numpy/scipy
