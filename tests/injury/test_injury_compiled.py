@@ -5,7 +5,8 @@ exactly, NaN too)."""
 
 from __future__ import annotations
 
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
+from typing import TypeVar
 
 import numpy as np
 import pytest
@@ -26,6 +27,8 @@ from hbm_injury import (
 from hbm_injury.cfc_filter import _rows_kernel, cfc_filter_rows
 from hbm_injury.registry import HEAD_AC
 from hbm_injury.signals import cumulative_integral, resultant, to_g
+
+T = TypeVar("T")
 
 # Load cases of hbm_sim (frontal thorax impact, side impact with rib channels, frontal sled with head/neck loads),
 # shortened where the full case is long: real channels, not synthetic pulses.
@@ -52,6 +55,21 @@ def no_numba(monkeypatch: pytest.MonkeyPatch) -> Iterator[None]:
     yield
     monkeypatch.delenv(jit.NO_NUMBA_ENV)
     jit.forget()
+
+
+def _compiled_and_plain(monkeypatch: pytest.MonkeyPatch, fn: Callable[[], T]) -> tuple[T, T]:
+    """``fn()`` with the compiled kernels, then with HBM_INJURY_NO_NUMBA set (the numpy/scipy forms); the
+    compiled choice is restored afterwards."""
+    jit.forget()
+    fast = fn()
+    monkeypatch.setenv(jit.NO_NUMBA_ENV, "1")
+    jit.forget()
+    try:
+        plain = fn()
+    finally:
+        monkeypatch.delenv(jit.NO_NUMBA_ENV)
+        jit.forget()
+    return fast, plain
 
 
 def _criteria_pairs(channels: dict[str, np.ndarray]) -> list[tuple[str, int]]:
@@ -118,15 +136,8 @@ def test_evaluate_with_and_without_numba(runs: list[tuple[str, dict[str, np.ndar
     broken = dict(channels, **{"11CHST0000HBDSX0": channels["11CHST0000HBDSX0"].copy()})
     broken["11CHST0000HBDSX0"][40] = np.nan  # chest_deflection, Cmax and VC invalid, the others as before
     runs = [*runs, (subject, broken, fs)]
-    jit.forget()
-    fast = [repr(list(evaluate(ch, fs, subject))) for subject, ch, fs in runs]
-    monkeypatch.setenv(jit.NO_NUMBA_ENV, "1")
-    jit.forget()
-    try:
-        plain = [repr(list(evaluate(ch, fs, subject))) for subject, ch, fs in runs]
-    finally:
-        monkeypatch.delenv(jit.NO_NUMBA_ENV)
-        jit.forget()
+    fast, plain = _compiled_and_plain(monkeypatch,
+                                      lambda: [repr(list(evaluate(ch, fs, subject))) for subject, ch, fs in runs])
     assert fast == plain
     ok = [r.count("status='ok'") for r in fast]
     assert ok[0] >= 25 and ok[1] >= 25 and ok[2] >= 4 and fast[3].count("status='invalid'") == 3
@@ -168,15 +179,7 @@ def test_hic_with_and_without_numba(runs: list[tuple[str, dict[str, np.ndarray],
     cases = _lag_cases(runs)
     t = [np.arange(cum.size) * 1e-4 for cum, _ in cases]
     accel = [np.diff(cum, prepend=0.0) for cum, _ in cases]  # any signal will do: compare the two forms
-    jit.forget()
-    fast = [hic(ti, a, 0.036) for ti, a in zip(t, accel, strict=True)]
-    monkeypatch.setenv(jit.NO_NUMBA_ENV, "1")
-    jit.forget()
-    try:
-        plain = [hic(ti, a, 0.036) for ti, a in zip(t, accel, strict=True)]
-    finally:
-        monkeypatch.delenv(jit.NO_NUMBA_ENV)
-        jit.forget()
+    fast, plain = _compiled_and_plain(monkeypatch, lambda: [hic(ti, a, 0.036) for ti, a in zip(t, accel, strict=True)])
     assert fast == plain
 
 
@@ -206,14 +209,7 @@ def test_nij_kernel_equals_numpy(runs: list[tuple[str, dict[str, np.ndarray], fl
     tiny = {"tension": 1e-300, "compression": 6160.0, "flexion": 310.0, "extension": 1e-300}
     assert kernel(fz * 1e10, my, 1e-300, 6160.0, 310.0, 1e-300)[0] == -1  # Inf values: left to numpy
     with np.errstate(over="ignore", invalid="ignore"):
-        fast = repr(nij(t, fz * 1e10, my, tiny))
-        monkeypatch.setenv(jit.NO_NUMBA_ENV, "1")
-        jit.forget()
-        try:
-            plain = repr(nij(t, fz * 1e10, my, tiny))
-        finally:
-            monkeypatch.delenv(jit.NO_NUMBA_ENV)
-            jit.forget()
+        fast, plain = _compiled_and_plain(monkeypatch, lambda: repr(nij(t, fz * 1e10, my, tiny)))
     assert fast == plain
 
 
@@ -228,15 +224,7 @@ def test_cumulative_integral_compiled_equals_numpy(runs: list[tuple[str, dict[st
         x = rng.normal(size=int(rng.integers(1, 300))) * 10.0 ** rng.uniform(-6, 6)
         x[:2] = -0.0
         records += [x, x[::3]]
-    jit.forget()
-    fast = [cumulative_integral(x, 1e-4) for x in records]
-    monkeypatch.setenv(jit.NO_NUMBA_ENV, "1")
-    jit.forget()
-    try:
-        plain = [cumulative_integral(x, 1e-4) for x in records]
-    finally:
-        monkeypatch.delenv(jit.NO_NUMBA_ENV)
-        jit.forget()
+    fast, plain = _compiled_and_plain(monkeypatch, lambda: [cumulative_integral(x, 1e-4) for x in records])
     for got, ref in zip(fast, plain, strict=True):
         np.testing.assert_array_equal(got, ref)
         np.testing.assert_array_equal(np.signbit(got), np.signbit(ref))
@@ -253,16 +241,7 @@ def test_vc_series_compiled_equals_numpy(runs: list[tuple[str, dict[str, np.ndar
     records += [(np.cumsum(rng.normal(0.0, 1e-3, n)), 10000.0) for n in (5, 6, 7, 40)]
     assert len(records) >= 10
 
-    def series() -> list[np.ndarray]:
-        jit.forget()
-        return [vc_series(np.arange(d.size) / fs, d, 0.229, 1.3) for d, fs in records]
-
-    fast = series()
-    monkeypatch.setenv(jit.NO_NUMBA_ENV, "1")
-    try:
-        plain = series()
-    finally:
-        monkeypatch.delenv(jit.NO_NUMBA_ENV)
-        jit.forget()
+    fast, plain = _compiled_and_plain(
+        monkeypatch, lambda: [vc_series(np.arange(d.size) / fs, d, 0.229, 1.3) for d, fs in records])
     for got, ref in zip(fast, plain, strict=True):
         np.testing.assert_array_equal(got, ref)
