@@ -120,20 +120,6 @@ def bric(time_s: np.ndarray, omega_x: np.ndarray, omega_y: np.ndarray, omega_z: 
     return PeakResult(float(math.sqrt(sum(r * r for r in ratios))), float(t[int(mags[j].argmax())]))
 
 
-def window_max(x: np.ndarray, w: int) -> np.ndarray:
-    """m[i] = max(x[i : i + w + 1]) (the window cut at the end of x), by doubling: O(n log w). The per-start peak
-    of the HIC bound (tests compare _candidate_starts with the bound written on it)."""
-    m = x.copy()
-    span = 1  # m[i] = max(x[i : i + span]) (cut at the end)
-    while 2 * span <= w + 1:
-        m[:-span] = np.maximum(m[:-span], m[span:])
-        span *= 2
-    rest = w + 1 - span  # two windows of `span` that overlap cover i .. i + w
-    if rest > 0:
-        m[:-rest] = np.maximum(m[:-rest], m[rest:])
-    return m
-
-
 def _candidate_starts(a: np.ndarray, cum: np.ndarray, dt: float, w: int) -> tuple[int, int]:
     """First and last start sample that can hold the HIC window; the others are proven unable to.
 

@@ -155,17 +155,16 @@ def test_clip_errors() -> None:
         clip_3ms(t, np.ones(10), duration_s=0.003)
 
 
-@pytest.mark.parametrize("w", [1, 2, 3, 7, 8, 150, 361])
-def test_window_max_is_the_max_over_each_window(w: int) -> None:
-    x = np.random.default_rng(w).normal(size=500)
-    expected = np.array([x[i:i + w + 1].max() for i in range(x.size)])
-    np.testing.assert_array_equal(head.window_max(x, w), expected)
+def _window_peaks(x: np.ndarray, w: int) -> np.ndarray:
+    """max(x[i : i + w + 1]) for every start i (the window cut at the end of x), from all windows at once."""
+    padded = np.concatenate((x, np.full(w, -np.inf)))
+    return np.lib.stride_tricks.sliding_window_view(padded, w + 1).max(axis=1)
 
 
 @pytest.mark.parametrize("seed", range(8))
 def test_candidate_starts_are_the_starts_whose_window_peak_passes_the_bound(seed: int) -> None:
     """_candidate_starts finds the first and last start i whose bound W * max(M_i, 0)^2.5, M_i the peak over
-    [i, i + W] (window_max), reaches the best full-window HIC: pulses, noise, negative stretches, short records."""
+    [i, i + W], reaches the best full-window HIC: pulses, noise, negative stretches, short records."""
     rng = np.random.default_rng(seed)
     n = int(rng.integers(20, 3000))
     t = np.arange(n)
@@ -180,7 +179,7 @@ def test_candidate_starts_are_the_starts_whose_window_peak_passes_the_bound(seed
         if not h_lb > 0.0:
             assert head._candidate_starts(a, cum, dt, w) == (0, n - 1)
             continue
-        keep = np.flatnonzero(w * dt * np.maximum(head.window_max(a, w), 0.0) ** 2.5 >= h_lb * (1.0 - 1e-12))
+        keep = np.flatnonzero(w * dt * np.maximum(_window_peaks(a, w), 0.0) ** 2.5 >= h_lb * (1.0 - 1e-12))
         assert head._candidate_starts(a, cum, dt, w) == (keep[0], keep[-1])
 
 
