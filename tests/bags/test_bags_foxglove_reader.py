@@ -19,7 +19,7 @@ CHECK = Path(__file__).resolve().parents[2] / "bags" / "foxglove_check"
 
 @pytest.mark.skipif(shutil.which("node") is None, reason="Node.js is not installed (make setup installs the npm "
                     "packages only when npm exists)")
-@pytest.mark.parametrize("compression", ["lz4", "zstd"])
+@pytest.mark.parametrize("compression", ["none", "lz4", "zstd"])
 def test_foxglove_reader_decodes_every_message_of_a_real_run(tmp_path: Path, compression: str) -> None:
     if not (CHECK / "node_modules" / "@mcap" / "core").is_dir():
         pytest.skip(f"{CHECK}/node_modules missing: run 'make setup' (npm ci)")

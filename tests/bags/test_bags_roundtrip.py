@@ -19,9 +19,9 @@ pytestmark = pytest.mark.ros
 N_BLOCKS = 12
 
 
-@pytest.fixture(scope="module", params=["lz4", "zstd"])
+@pytest.fixture(scope="module", params=["none", "lz4", "zstd"])
 def bag(tmp_path_factory: pytest.TempPathFactory, request: pytest.FixtureRequest) -> dict:
-    """A bag of N_BLOCKS blocks, in several chunks, with the default (lz4) and the zstd chunk compression."""
+    """A bag of N_BLOCKS blocks, in several chunks, uncompressed (the default) and with lz4 and zstd chunks."""
     from rclpy.serialization import serialize_message
 
     from hbm_bags import BagWriter, qos_dict
@@ -53,7 +53,8 @@ def test_chunks_use_the_requested_compression(bag: dict) -> None:
     with open(mcap_file, "rb") as fh:
         chunks = [r for r in StreamReader(fh, emit_chunks=True).records if isinstance(r, Chunk)]
     assert len(chunks) >= 2
-    assert {c.compression for c in chunks} == {bag["compression"]}
+    # the MCAP spec names an uncompressed chunk's compression "" (empty string)
+    assert {c.compression for c in chunks} == {"" if bag["compression"] == "none" else bag["compression"]}
 
 
 def test_rosbags_reads_every_message(bag: dict) -> None:
