@@ -9,7 +9,8 @@ payload start (OMG CDR, XCDR1 as used by rmw_fastrtps).
 from __future__ import annotations
 
 import struct
-from dataclasses import dataclass, field
+from collections.abc import Sequence
+from dataclasses import dataclass
 from typing import Any, Literal
 
 import numpy as np
@@ -143,7 +144,7 @@ def _string_seq(payload: bytes, e: str, off: int, gaps: list[int]) -> tuple[tupl
     return tuple(out), off
 
 
-def _padding(gaps: list[int]) -> np.ndarray:
+def _padding(gaps: Sequence[int]) -> np.ndarray:
     """Offsets of the padding bytes after each offset in ``gaps`` up to its next multiple of 4."""
     at = np.asarray(gaps, dtype=np.intp)
     width = -at & 3
@@ -153,28 +154,61 @@ def _padding(gaps: list[int]) -> np.ndarray:
     return first + np.arange(first.size) - np.repeat(np.cumsum(width) - width, width)
 
 
-@dataclass(frozen=True)
 class NamesKey:
-    """The codes and units of a decoded ChannelBlock as bytes with their padding zeroed (serializers
-    leave padding bytes undefined), and where that padding is, relative to the start of the codes."""
+    """The codes and units of a decoded ChannelBlock as the message holds them, for recognising them in the next
+    block without decoding them again.
 
-    content: bytes = b""
-    pads: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.intp))
-    # the block's encapsulation header and its frame_id and run_id as bytes (from byte 12, after the stamp, to the
-    # fixed-size fields at payload offset `fixed_at`): a block with the same bytes there has its fields there too
-    head: bytes = b""
-    fixed_at: int = 0
+    ``raw``: the names' bytes as found (serializers leave the alignment padding between strings undefined);
+    ``gaps``: the offsets, relative to the start of the codes, after which padding may follow (the codes start at
+    a multiple of 4, 36 bytes after the 8-aligned fixed fields, so these offsets align as the payload's do).
+    ``content`` (the bytes with their padding zeroed) and ``pads`` (where that padding is) are worked out on first
+    use: a block whose names are byte for byte the previous block's needs neither. ``head``: the block's
+    encapsulation header and its frame_id and run_id as bytes (from byte 12, after the stamp, to the fixed-size
+    fields at payload offset ``fixed_at``): a block with the same bytes there has its fields there too.
+    """
+
+    __slots__ = ("raw", "gaps", "head", "fixed_at", "_pads", "_content")
+
+    def __init__(self, raw: bytes = b"", gaps: tuple[int, ...] = (), head: bytes = b"", fixed_at: int = 0) -> None:
+        self.raw, self.gaps, self.head, self.fixed_at = raw, gaps, head, fixed_at
+        self._pads: np.ndarray | None = None
+        self._content: bytes | None = None
+
+    @property
+    def pads(self) -> np.ndarray:
+        """Offsets of the padding bytes in the names, relative to the start of the codes."""
+        if self._pads is None:
+            self._pads = _padding(self.gaps)
+        return self._pads
+
+    @property
+    def content(self) -> bytes:
+        """The names' bytes with their padding zeroed."""
+        if self._content is None:
+            self._content = _zero_pads(self.raw, self.pads)
+        return self._content
+
+    def with_head(self, head: bytes, fixed_at: int) -> NamesKey:
+        """The same names behind another head (frame_id / run_id bytes)."""
+        key = NamesKey(self.raw, self.gaps, head, fixed_at)
+        key._pads, key._content = self._pads, self._content
+        return key
+
+
+def _zero_pads(raw: bytes | memoryview, pads: np.ndarray) -> bytes:
+    seg = np.frombuffer(raw, dtype=np.uint8).copy()
+    seg[pads] = 0
+    return seg.tobytes()
 
 
 def _same_names(raw: bytes | memoryview, start: int, key: NamesKey) -> bool:
-    n = len(key.content)
+    n = len(key.raw)
     if n == 0 or start + n > len(raw):
         return False
-    if bytes(raw[start : start + n]) == key.content:  # padding written as zeros (this package's writer)
+    here = bytes(raw[start : start + n])
+    if here == key.raw:  # the same bytes, padding included (this package's writer zeroes it; rclpy repeats it)
         return True
-    seg = np.frombuffer(raw, dtype=np.uint8, count=n, offset=start).copy()
-    seg[key.pads] = 0
-    return seg.tobytes() == key.content
+    return _zero_pads(here, key.pads) == key.content
 
 
 def _head(raw: bytes | memoryview, fixed_at: int) -> bytes:
@@ -206,20 +240,17 @@ def channel_block_cdr(raw: bytes | memoryview, previous: ChannelBlockCDR | None 
         fixed_at = off - 36
     names_start = off
     if previous is not None and last is not None and _same_names(raw, 4 + off, last):
-        codes, units, off = previous.codes, previous.units, off + len(last.content)
+        codes, units, off = previous.codes, previous.units, off + len(last.raw)
         key = last
         if key.fixed_at != fixed_at or key.head != _head(raw, fixed_at):
-            key = NamesKey(key.content, key.pads, _head(raw, fixed_at), fixed_at)
+            key = key.with_head(_head(raw, fixed_at), fixed_at)
     else:
         payload = bytes(raw[4:])  # one copy of the message: bytes slices decode faster than memoryview slices
         gaps = [off]  # where padding may follow: before the codes' count, after every code and unit
         codes, off = _string_seq(payload, e, off, gaps)
         units, off = _string_seq(payload, e, off, gaps)
         gaps.pop()  # the padding after the last unit belongs to the data length's alignment, not to the names
-        seg = np.frombuffer(payload, dtype=np.uint8, count=off - names_start, offset=names_start).copy()
-        pad_idx = _padding(gaps) - names_start
-        seg[pad_idx] = 0
-        key = NamesKey(seg.tobytes(), pad_idx, _head(raw, fixed_at), fixed_at)
+        key = NamesKey(payload[names_start:off], tuple(g - names_start for g in gaps), _head(raw, fixed_at), fixed_at)
     off = (off + 3) & ~3
     if 4 + off + 4 > len(raw):
         raise BagReadError("ChannelBlock CDR too short for its data length")
