@@ -11,6 +11,7 @@ duration is RMW_DURATION_INFINITE = {sec: 9223372036, nsec: 854775807} as the rm
 from __future__ import annotations
 
 import importlib
+import os
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -213,12 +214,28 @@ def parse_yaml(text: str) -> Any:
     return yaml.load(text, Loader=_SAFE_LOADER)  # noqa: S506 - a safe loader
 
 
+def _read_file(path: Path) -> bytes:
+    """The whole file at ``path`` by the descriptor (open, fstat, read, close: a buffered ``open`` adds four
+    system calls, which cost as much as the read of a small file)."""
+    fd = os.open(path, os.O_RDONLY)
+    try:
+        size = os.fstat(fd).st_size
+        data = os.read(fd, size + 1)  # one byte more than its size: no second read to see the end
+        if len(data) <= size:  # a regular file reads short only at its end
+            return data
+        parts = [data]  # it grew since fstat: read on to its end
+        while chunk := os.read(fd, 1 << 16):
+            parts.append(chunk)
+        return b"".join(parts)
+    finally:
+        os.close(fd)
+
+
 def read_metadata(path: Path) -> BagInfo:
     """Parse a rosbag2 metadata.yaml (versions 5..9) into :class:`BagInfo`."""
     path = Path(path)
     try:
-        with open(path, "rb") as fh:
-            doc = parse_yaml(fh.read().decode("utf-8"))
+        doc = parse_yaml(_read_file(path).decode("utf-8"))
     except OSError as exc:
         raise BagReadError(f"cannot read metadata.yaml: {exc.strerror}", path) from None
     except UnicodeDecodeError as exc:

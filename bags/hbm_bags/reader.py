@@ -9,14 +9,12 @@ subclasses that name the file.
 
 from __future__ import annotations
 
-import io
 import mmap
 import os
 import stat
 from collections.abc import Iterable, Iterator
-from dataclasses import dataclass
 from pathlib import Path
-from typing import IO, Any, cast
+from typing import IO, Any, NamedTuple, cast
 
 from .errors import BagError, BagReadError, ForeignBagError, MissingTypeError
 from .mcap_chunks import iter_chunk_messages
@@ -29,9 +27,9 @@ HBM_PACKAGE = "hbm_msgs/"
 _STORE_CACHE: dict[tuple[str, str], Any] = {}
 
 
-@dataclass(frozen=True)
-class RawMessage:
-    """One stored message: topic, ``pkg/msg/Type``, log and publish time (ns), CDR bytes."""
+class RawMessage(NamedTuple):
+    """One stored message: topic, ``pkg/msg/Type``, log and publish time (ns), CDR bytes (an immutable record;
+    a named tuple because a bag read makes one per message: 0.27 against a frozen dataclass's 0.67 us, hot)."""
 
     topic: str
     msgtype: str
@@ -98,19 +96,22 @@ class BagReader:
     def __init__(self, path: str | Path, *, require_hbm: bool = True) -> None:
         self.path = Path(path)
         self.bag_dir, self.mcap_path, self.info = resolve_bag(self.path)
+        self._map: mmap.mmap | None = None
         try:
-            self._fh: io.BufferedReader | None = open(self.mcap_path, "rb")  # noqa: SIM115 - closed in close()/__del__
-            size = os.fstat(self._fh.fileno()).st_size
             # the file is mapped, not read: chunks are then read in place from the page cache (a read() copies
-            # the file into fresh memory first, which cost more than the rest of the chunk walk)
-            self._map: mmap.mmap | None = mmap.mmap(self._fh.fileno(), 0, access=mmap.ACCESS_READ) if size else None
-            source: Any = self._map if self._map is not None else self._fh
-            head = source.read(8)
-            source.seek(max(0, size - 8))
-            tail = source.read(8)
-            source.seek(0)
+            # the file into fresh memory first, which cost more than the rest of the chunk walk); the mapping
+            # holds the file, so its descriptor is closed at once
+            fd = os.open(self.mcap_path, os.O_RDONLY)  # not inherited by child processes (PEP 446)
+            try:
+                size = os.fstat(fd).st_size
+                if size:
+                    self._map = mmap.mmap(fd, 0, access=mmap.ACCESS_READ)
+            finally:
+                os.close(fd)
         except (OSError, ValueError) as exc:
             raise BagReadError(f"cannot read: {getattr(exc, 'strerror', None) or exc}", self.mcap_path) from None
+        head = self._map[:8] if self._map is not None else b""
+        tail = self._map[size - 8 :] if self._map is not None and size >= 8 else b""
         if size < 8 or head != MAGIC:
             self.close()
             raise BagReadError("not an MCAP file (bad magic at the start)", self.mcap_path)
@@ -122,7 +123,7 @@ class BagReader:
                 self.mcap_path,
             )
         try:
-            summary = read_summary(source)
+            summary = read_summary(self._mapped())
         except Exception as exc:  # BagReadError from the record checks, struct / unicode errors of damaged bytes
             self.close()
             detail = f"{type(exc).__name__}: {exc}" if not isinstance(exc, BagError) else str(exc)
@@ -182,10 +183,6 @@ class BagReader:
                 mapped.close()
             except BufferError:  # payload views (messages(copy=False)) still point into it: unmapped with them
                 pass
-        fh = getattr(self, "_fh", None)
-        if fh is not None:
-            fh.close()
-            self._fh = None
 
     def __enter__(self) -> BagReader:
         return self

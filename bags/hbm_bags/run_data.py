@@ -146,6 +146,25 @@ def _channels(table: np.ndarray, codes: list[str]) -> Mapping[str, np.ndarray]:
     return ChannelRows(table, codes)
 
 
+def _codes_and_units(blocks: list[ChannelBlockCDR]) -> tuple[list[str], dict[str, str]]:
+    """Every channel code of the blocks once, in order of first appearance, and code -> unit (the first unit
+    given). Blocks that share the first block's codes tuple (the decoder hands on the same tuple for the same
+    names) add nothing after it."""
+    first = blocks[0]
+    if all(b.codes is first.codes and b.units is first.units for b in blocks):
+        units = dict(zip(first.codes, first.units, strict=False))
+        if len(units) == len(first.codes):  # no code twice: the dict holds them in order
+            return list(units), units
+    codes: list[str] = []
+    units = {}
+    for b in blocks:
+        for code, unit in zip(b.codes, b.units, strict=False):
+            if code not in units:
+                codes.append(code)
+                units[code] = unit
+    return codes, units
+
+
 def _cover_every_sample(ordered: list[ChannelBlockCDR], codes: tuple[str, ...]) -> bool:
     """Whether the blocks, in sequence order, all name `codes` and follow each other from sample 0 without a gap
     (then they fill the whole (channels, samples) table)."""
@@ -218,22 +237,14 @@ def load_run(path: str | Path, run_id: str | None = None) -> RunRecord:
     if not period > 0:
         raise BagReadError(f"ChannelBlock sequence {seqs[0]} has sample_period={period}", bag.mcap_path)
     n_total = max(b.first_sample_index + b.samples_per_channel for b in blocks.values())
-    codes: list[str] = []
-    units: dict[str, str] = {}
-    for b in blocks.values():
-        if b.codes is first.codes and codes:
-            continue
-        for code, unit in zip(b.codes, b.units, strict=False):
-            if code not in units:
-                codes.append(code)
-                units[code] = unit
-    row = {c: k for k, c in enumerate(codes)}
+    codes, units = _codes_and_units(list(blocks.values()))
     same_codes = tuple(codes)
     # one row per channel (the channels are its rows); NaN where no block gave a sample
     if not missing and _cover_every_sample([blocks[s] for s in seqs], same_codes):
         table = np.empty((len(codes), n_total))
     else:
         table = np.full((len(codes), n_total), np.nan)
+    row: dict[str, int] | None = None
     for seq in seqs:
         b = blocks[seq]
         n, i0 = b.samples_per_channel, b.first_sample_index
@@ -241,6 +252,8 @@ def load_run(path: str | Path, run_id: str | None = None) -> RunRecord:
         if b.codes == same_codes:
             table[:, i0 : i0 + n] = data
         else:
+            if row is None:
+                row = {c: k for k, c in enumerate(codes)}
             for c, code in enumerate(b.codes):
                 table[row[code], i0 : i0 + n] = data[c]
     out = _channels(table, codes)
@@ -251,7 +264,7 @@ def load_run(path: str | Path, run_id: str | None = None) -> RunRecord:
     attachments = bag.attachments()
     bag.close()
     return RunRecord(
-        path=Path(path),
+        path=bag.path,
         run_id=runs[0] if run_id is None else run_id,
         time_s=time_s,
         channels=out,
