@@ -248,6 +248,8 @@ def channel_block_cdr(raw: bytes | memoryview, previous: ChannelBlockCDR | None 
         gaps = [off]  # where padding may follow: before the codes' count, after every code and unit
         codes, off = _string_seq(payload, e, off, gaps)
         units, off = _string_seq(payload, e, off, gaps)
+        if len(units) != len(codes):
+            raise BagReadError(f"ChannelBlock sequence {seq}: {len(codes)} codes but {len(units)} units")
         gaps.pop()  # the padding after the last unit belongs to the data length's alignment, not to the names
         key = NamesKey(payload[names_start:off], tuple(g - names_start for g in gaps), _head(raw, fixed_at), fixed_at)
     off = (off + 3) & ~3

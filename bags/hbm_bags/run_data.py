@@ -127,13 +127,15 @@ def _channel_block_layout_is_ours(bag: BagReader) -> bool:
 
 def _from_decoded(msg: Any, where: Path) -> ChannelBlockCDR:
     data = np.asarray(msg.data, dtype=np.float64)
-    n, codes = int(msg.samples_per_channel), tuple(msg.codes)
+    n, codes, units = int(msg.samples_per_channel), tuple(msg.codes), tuple(msg.units)
+    if len(units) != len(codes):
+        raise BagReadError(f"ChannelBlock sequence {msg.sequence}: {len(codes)} codes but {len(units)} units", where)
     if data.size != n * len(codes):
         raise BagReadError(f"ChannelBlock sequence {msg.sequence}: {data.size} values for {len(codes)} "
                            f"channels x {n} samples", where)
     t = msg.first_sample_time
     return ChannelBlockCDR(msg.run_id, int(msg.sequence), int(msg.first_sample_index), float(msg.sample_period),
-                           int(t.sec) * 1_000_000_000 + int(t.nanosec), n, codes, tuple(msg.units), data)
+                           int(t.sec) * 1_000_000_000 + int(t.nanosec), n, codes, units, data)
 
 
 def _channels(table: np.ndarray, codes: list[str]) -> Mapping[str, np.ndarray]:
@@ -148,8 +150,8 @@ def _channels(table: np.ndarray, codes: list[str]) -> Mapping[str, np.ndarray]:
 
 def _codes_and_units(blocks: list[ChannelBlockCDR]) -> tuple[list[str], dict[str, str]]:
     """Every channel code of the blocks once, in order of first appearance, and code -> unit (the first unit
-    given). Blocks that share the first block's codes tuple (the decoder hands on the same tuple for the same
-    names) add nothing after it."""
+    given; the decoders refuse a block whose units do not pair with its codes). Blocks that share the first
+    block's codes tuple (the decoder hands on the same tuple for the same names) add nothing after it."""
     first = blocks[0]
     if all(b.codes is first.codes and b.units is first.units for b in blocks):
         units = dict(zip(first.codes, first.units, strict=False))

@@ -406,3 +406,44 @@ def test_run_status_decoder_equals_rosbags(strings: tuple[str, ...]) -> None:
     for cut in (8, 20, len(raw) - 9, len(raw) - 1):
         with pytest.raises(BagReadError):
             run_status_cdr(raw[:cut])
+
+
+def test_codes_and_units_of_blocks() -> None:
+    """load_run's channel list: every code once in order of first appearance with its first unit, whether the
+    blocks share one codes tuple (the fast path), repeat a code inside a block, or name other channels."""
+    from hbm_bags.cdr_peek import ChannelBlockCDR
+    from hbm_bags.run_data import _codes_and_units
+
+    def block(codes: tuple[str, ...], units: tuple[str, ...]) -> ChannelBlockCDR:
+        return ChannelBlockCDR("r", 0, 0, 1e-4, 0, 1, codes, units, np.zeros(len(codes)))
+
+    codes, units = ("A", "B", "C"), ("g", "m", "N")
+    same = block(codes, units)
+    assert _codes_and_units([same, same._replace(sequence=1)]) == (["A", "B", "C"], {"A": "g", "B": "m", "C": "N"})
+    twice = block(("A", "B", "A"), ("g", "m", "s"))  # a repeated code keeps its first unit
+    assert _codes_and_units([twice]) == (["A", "B"], {"A": "g", "B": "m"})
+    later = block(("C", "D"), ("kN", "deg"))  # a block with other channels adds its new ones at the end
+    assert _codes_and_units([same, later]) == (["A", "B", "C", "D"], {"A": "g", "B": "m", "C": "N", "D": "deg"})
+
+
+def test_block_whose_units_do_not_pair_with_its_codes(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """A ChannelBlock with fewer units than codes is refused by name, by the CDR decoder and by the rosbags path,
+    instead of dropping the channels without a unit."""
+    from rclpy.serialization import serialize_message
+
+    from hbm_bags import BagWriter, load_run, run_data
+    from hbm_bags.cdr_peek import channel_block_cdr
+    from hbm_bags.errors import BagReadError
+
+    msg = channel_block(0)
+    msg.units = msg.units[:-1]
+    with pytest.raises(BagReadError, match=f"ChannelBlock sequence 0: {len(CODES)} codes but {len(CODES) - 1} units"):
+        channel_block_cdr(serialize_message(msg))
+    with BagWriter(tmp_path / "short") as w:
+        w.add_topic("/hbm/channels", "hbm_msgs/msg/ChannelBlock")
+        w.write("/hbm/channels", serialize_message(msg), 10)
+    for fast in (True, False):
+        monkeypatch.setattr(run_data, "_channel_block_layout_is_ours", lambda _bag, fast=fast: fast)
+        with pytest.raises(BagReadError, match="codes but .* units") as err:
+            load_run(tmp_path / "short")
+        assert "short" in str(err.value)  # the file is named
