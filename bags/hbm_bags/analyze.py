@@ -37,9 +37,9 @@ def jsonable(obj: Any) -> Any:
         return obj if math.isfinite(obj) else None
     # the exact types of a report first (dict, tuple, list, a known dataclass): no isinstance against an ABC
     if kind is dict:
-        return {str(k): jsonable(v) for k, v in obj.items()}
+        return _plain_dict(obj)
     if kind is tuple or kind is list:
-        return [jsonable(x) for x in obj]
+        return _plain_list(obj)
     names = _FIELDS.get(kind)
     if names is not None:
         return _fields(obj, names)
@@ -60,7 +60,8 @@ def jsonable(obj: Any) -> Any:
 
 
 def _fields(obj: Any, names: tuple[str, ...]) -> dict[str, Any]:
-    """A dataclass's fields through :func:`jsonable`, the plain scalars (most of a report) without the call."""
+    """A dataclass's fields through :func:`jsonable`; the plain scalars (most of a report) and tuples, lists and
+    dicts of them (windows, channel lists, limits) without a call per value."""
     out: dict[str, Any] = {}
     isfinite = math.isfinite
     for name in names:
@@ -70,8 +71,43 @@ def _fields(obj: Any, names: tuple[str, ...]) -> dict[str, Any]:
             out[name] = value
         elif kind is float:
             out[name] = value if isfinite(value) else None
+        elif kind is tuple or kind is list:
+            out[name] = _plain_list(value)
+        elif kind is dict:
+            out[name] = _plain_dict(value)
         else:
             out[name] = jsonable(value)
+    return out
+
+
+def _plain_list(items: tuple[Any, ...] | list[Any]) -> list[Any]:
+    """``jsonable`` of a tuple or list: its plain scalars inline, anything else through ``jsonable``."""
+    isfinite = math.isfinite
+    out = []
+    for x in items:
+        kind = type(x)
+        if x is None or kind is str or kind is bool or kind is int:
+            out.append(x)
+        elif kind is float:
+            out.append(x if isfinite(x) else None)
+        else:
+            out.append(jsonable(x))
+    return out
+
+
+def _plain_dict(items: dict[Any, Any]) -> dict[str, Any]:
+    """``jsonable`` of a dict: string keys, its plain scalar values inline, anything else through ``jsonable``."""
+    isfinite = math.isfinite
+    out = {}
+    for k, x in items.items():
+        key = k if type(k) is str else str(k)
+        kind = type(x)
+        if x is None or kind is str or kind is bool or kind is int:
+            out[key] = x
+        elif kind is float:
+            out[key] = x if isfinite(x) else None
+        else:
+            out[key] = jsonable(x)
     return out
 
 
