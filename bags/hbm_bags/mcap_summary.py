@@ -144,7 +144,16 @@ class _Fields:
         return bytes(self.buf[at : at + n])
 
     def string(self) -> str:
-        return self.raw(self.u32()).decode("utf-8")
+        """A uint32-prefixed UTF-8 string (one call: a summary holds some twenty)."""
+        at, end = self.pos, self.end
+        if at + 4 > end:
+            raise BagReadError(f"record field at byte {at} runs past the end of its record")
+        (n,) = _U32.unpack_from(self.buf, at)
+        stop = at + 4 + n
+        if stop > end:
+            raise BagReadError(f"record field at byte {at + 4} runs past the end of its record")
+        self.pos = stop
+        return bytes(self.buf[at + 4 : stop]).decode("utf-8")
 
     def str_map(self) -> dict[str, str]:
         size = self.u32()
