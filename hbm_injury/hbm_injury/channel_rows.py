@@ -16,7 +16,8 @@ from .errors import InvalidSignalError
 
 class ChannelRows(Mapping[str, np.ndarray]):
     """Mapping code -> row ``table[k]`` (a view, SI samples) of the C-contiguous float64 (channels, n) `table`,
-    ``codes[k]`` naming row k. Read-only as a mapping; the rows are views of `table`, not copies."""
+    ``codes[k]`` naming row k. Read-only as a mapping; the rows are views of `table`, not copies, each made when it
+    is first asked for (evaluate reads the table's rows by number and needs none of them)."""
 
     __slots__ = ("table", "row", "_views")
 
@@ -34,7 +35,7 @@ class ChannelRows(Mapping[str, np.ndarray]):
             raise InvalidSignalError(f"ChannelRows: codes named more than once: {dupes}")
         self.table = table
         self.row: dict[str, int] = dict(zip(names, range(len(names)), strict=True))
-        self._views: dict[str, np.ndarray] = dict(zip(names, table, strict=True))  # iterating gives the row views
+        self._views: dict[str, np.ndarray] = {}  # code -> row view, filled as rows are asked for
 
     @property
     def n_samples(self) -> int:
@@ -42,22 +43,25 @@ class ChannelRows(Mapping[str, np.ndarray]):
 
     def arrays(self) -> dict[str, np.ndarray]:
         """A new dict code -> row view."""
-        return dict(self._views)
+        return {code: self[code] for code in self.row}
 
     def __getitem__(self, code: str) -> np.ndarray:
-        return self._views[code]
+        view = self._views.get(code)
+        if view is None:
+            view = self._views[code] = self.table[self.row[code]]  # KeyError for a code not in the table
+        return view
 
     def __iter__(self) -> Iterator[str]:
-        return iter(self._views)
+        return iter(self.row)
 
     def __len__(self) -> int:
-        return len(self._views)
+        return len(self.row)
 
     def __contains__(self, code: object) -> bool:
-        return code in self._views
+        return code in self.row
 
     def __repr__(self) -> str:
-        return f"ChannelRows({len(self._views)} channels x {self.table.shape[1]} samples)"
+        return f"ChannelRows({len(self.row)} channels x {self.table.shape[1]} samples)"
 
 
 def is_channel_rows(channels: Mapping[str, object]) -> bool:

@@ -22,7 +22,8 @@ __all__ = ["evaluate", "MIN_SAMPLES"]
 MIN_SAMPLES = 5
 
 
-def _validate(channels: Mapping[str, Any], sample_rate_hz: float) -> tuple[dict[str, np.ndarray], int]:
+def _validate(channels: Mapping[str, Any], sample_rate_hz: float) -> tuple[Mapping[str, np.ndarray], int]:
+    """The channels as code -> 1-D float64 samples (a ChannelRows as it is) and their length."""
     if not isinstance(channels, Mapping):
         raise InvalidSignalError(f"channels must be a mapping code -> 1-D array, got {type(channels).__name__}")
     if not (isinstance(sample_rate_hz, (int, float)) and math.isfinite(sample_rate_hz) and sample_rate_hz > 0):
@@ -32,7 +33,7 @@ def _validate(channels: Mapping[str, Any], sample_rate_hz: float) -> tuple[dict[
         if rows.n_samples < MIN_SAMPLES or not len(rows):
             raise InvalidSignalError(f"channels need at least {MIN_SAMPLES} samples each, got "
                                      f"{rows.n_samples if len(rows) else 0}")
-        return rows.arrays(), rows.n_samples
+        return rows, rows.n_samples
     arrays: dict[str, np.ndarray] = {}
     n: int | None = None
     for code, samples in channels.items():
@@ -150,11 +151,12 @@ def evaluate(channels: Mapping[str, Any], sample_rate_hz: float, subject_id: str
                 params[key] = value
     specs = CRITERIA if criteria is None else tuple(criterion(name) for name in criteria)
     codes = _ALL_CODES if criteria is None else dict.fromkeys(c for spec in specs for c in spec.channels)
-    used = {c: arrays[c] for c in codes if c in arrays}  # the channels in use
-    if is_channel_rows(channels):
-        table: ChannelTable | None = ChannelTable({c: cast(ChannelRows, channels).row[c] for c in used},
-                                                  cast(ChannelRows, channels).table)
+    if is_channel_rows(arrays):  # the table's rows in use, by number (no row views needed)
+        row = cast(ChannelRows, arrays).row
+        table: ChannelTable | None = ChannelTable({c: row[c] for c in codes if c in row},
+                                                  cast(ChannelRows, arrays).table)
     else:
+        used = {c: arrays[c] for c in codes if c in arrays}  # the channels in use
         table = _rows_of_one_array(used)
     if table is None:  # stacked once
         samples = np.array(list(used.values()), dtype=float) if used else np.empty((0, n))  # rows of one length n

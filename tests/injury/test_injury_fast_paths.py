@@ -188,6 +188,13 @@ def test_channel_rows_mapping_and_checks() -> None:
     assert len(rows) == len(codes) and list(rows) == codes and codes[0] in rows and "nope" not in rows
     assert all(rows[c].base is table and np.array_equal(rows[c], ch[c]) for c in codes)
     assert rows.get("nope") is None and dict(rows.items()).keys() == ch.keys()
+    with pytest.raises(KeyError):
+        rows["nope"]
+    fresh = ChannelRows(table, codes)  # row views made when first asked for, then the same view each time
+    assert fresh._views == {} and fresh[codes[1]] is fresh[codes[1]] and list(fresh._views) == [codes[1]]
+    assert fresh[codes[1]].base is table and fresh[codes[1]].shape == (table.shape[1],)
+    assert fresh[codes[1]].__array_interface__["data"][0] == table[1].__array_interface__["data"][0]
+    assert fresh.arrays().keys() == ch.keys() and all(fresh.arrays()[c] is fresh[c] for c in codes)
     with pytest.raises(TypeError):
         rows["x"] = np.zeros(3)  # type: ignore[index]
     for bad, match in ((table.astype(np.float32), "float64"), (table[:, ::2], "C-contiguous"),
