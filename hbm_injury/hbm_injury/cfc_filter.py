@@ -165,15 +165,18 @@ def _row_coefficients(sample_rate_hz: float, classes: tuple[float, ...], standar
 
 def _rows_kernel(x: np.ndarray, pick: np.ndarray, coef: np.ndarray, npad: int) -> tuple[np.ndarray, bool]:
     """The compiled form of cfc_filter over the rows ``x[pick[r]]`` of `x` (table, n), row r with the coefficients
-    coef[:, r] (see _row_coefficients), `npad` samples of inverted mirror at each end; also whether every output of
-    both passes is finite, which it is exactly when every picked input sample is (a NaN/Inf input sample makes the
-    forward and then the backward output at its position NaN/Inf: b0 > 0 times it plus anything is not finite;
-    finite inputs give finite outputs barring overflow near 1e308, where the caller falls back to cfc_filter).
+    coef[:, r] (see _row_coefficients), `npad` samples of inverted mirror at each end; also whether the rows it
+    returns are finite, which they are exactly when every picked input sample is, barring an overflow near 1e308
+    (the caller then falls back to cfc_filter, which raises on NaN/Inf input and gives the same rows otherwise).
 
     The padded record is stored time-major (ext[k, r]), so the inner loop over rows is a vector operation. Each
     step is scipy lfilter's transposed direct form II for a0 = 1: y = z0 + b0 x; z0 = z1 + x b1 - y a1;
     z1 = x b2 - y a2, starting from zi * (first sample); the backward pass runs the same step from the last sample
-    down over the forward output.
+    down over the forward output, and stops at the first kept sample (the outputs before it are cut off).
+
+    A NaN/Inf output makes every later output of its pass NaN/Inf (it enters both state terms through a1, a2 != 0
+    or as Inf * 0 = NaN, and x + NaN/Inf is not finite), and the backward pass starts from the forward pass's last
+    output; so all outputs are finite exactly when the backward pass's last one, at the first kept sample, is.
     """
     rows = pick.size
     n = x.shape[1]
@@ -188,22 +191,27 @@ def _rows_kernel(x: np.ndarray, pick: np.ndarray, coef: np.ndarray, npad: int) -
             ext[npad + n + k, r] = 2.0 * ext[npad + n - 1, r] - ext[npad + n - 2 - k, r]  # 2 x[n-1] - x[n-2-k]
     b0, b1, b2 = coef[0].copy(), coef[1].copy(), coef[2].copy()
     a1, a2 = coef[3].copy(), coef[4].copy()
-    probe = np.zeros(rows)  # sum of 0 * output: stays 0 while the outputs are finite, NaN after a NaN or Inf
-    for step in (1, -1):  # forward pass, then the backward pass over its output
-        k = 0 if step == 1 else m - 1
-        z0 = coef[5] * ext[k]
-        z1 = coef[6] * ext[k]
-        for _ in range(m):
-            for r in range(rows):
-                xn = ext[k, r]
-                yn = z0[r] + b0[r] * xn
-                z0[r] = z1[r] + xn * b1[r] - yn * a1[r]
-                z1[r] = xn * b2[r] - yn * a2[r]
-                ext[k, r] = yn
-                probe[r] += 0.0 * yn
-            k += step
+    # the two passes as two loops over known ranges (each ~10 % faster than one loop with a step variable)
+    z0 = coef[5] * ext[0]
+    z1 = coef[6] * ext[0]
+    for k in range(m):  # forward
+        for r in range(rows):
+            xn = ext[k, r]
+            yn = z0[r] + b0[r] * xn
+            z0[r] = z1[r] + xn * b1[r] - yn * a1[r]
+            z1[r] = xn * b2[r] - yn * a2[r]
+            ext[k, r] = yn
+    z0 = coef[5] * ext[m - 1]
+    z1 = coef[6] * ext[m - 1]
+    for k in range(m - 1, npad - 1, -1):  # backward, down to the first kept sample
+        for r in range(rows):
+            xn = ext[k, r]
+            yn = z0[r] + b0[r] * xn
+            z0[r] = z1[r] + xn * b1[r] - yn * a1[r]
+            z1[r] = xn * b2[r] - yn * a2[r]
+            ext[k, r] = yn
     out = np.empty((rows, n))
     for k in range(n):
         for r in range(rows):
             out[r, k] = ext[npad + k, r]
-    return out, bool(np.isfinite(probe).all())
+    return out, bool(np.isfinite(ext[npad]).all())

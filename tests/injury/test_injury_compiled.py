@@ -10,6 +10,7 @@ from typing import TypeVar
 
 import numpy as np
 import pytest
+from scipy.signal import lfilter_zi
 
 from hbm_injury import (
     CRITERIA,
@@ -24,7 +25,7 @@ from hbm_injury import (
     nij,
     vc_series,
 )
-from hbm_injury.cfc_filter import _rows_kernel, cfc_filter_rows
+from hbm_injury.cfc_filter import _rows_kernel, cfc_coefficients, cfc_filter_rows
 from hbm_injury.registry import HEAD_AC
 from hbm_injury.signals import cumulative_integral, resultant, resultant_g, to_g, uniform_time
 
@@ -128,6 +129,40 @@ def test_filter_rows_short_records_and_errors() -> None:
         cfc_filter_rows(x, 10000.0, [180])
     with pytest.raises(InvalidParameterError, match="needs a sample rate above"):
         cfc_filter_rows(np.zeros((1, 50)), 1000.0, [1000])
+
+
+def test_filter_rows_kernel_finite_flag() -> None:
+    """The kernel's flag (from the backward pass's last output) is False exactly when a picked row holds a NaN/Inf
+    sample, wherever it is (first, last, inside, either end's mirror source) or an output overflows; when True its rows
+    are cfc_filter's bit for bit."""
+    pytest.importorskip("numba")
+    jit.forget()
+    kernel = jit.compiled(_rows_kernel)
+    assert kernel is not None
+    rng = np.random.default_rng(11)
+    fs, classes = 10000.0, (1000, 60, 180, 600)
+    coef = np.empty((7, len(classes)))
+    for r, cfc in enumerate(classes):
+        b, a = cfc_coefficients(fs, cfc)
+        zi = lfilter_zi(b, a)
+        coef[:, r] = (b[0], b[1], b[2], a[1], a[2], zi[0], zi[1])
+    x = rng.normal(size=(5, 400)).cumsum(axis=1)
+    pick = np.array([4, 0, 2, 0], dtype=np.intp)
+    npad = 100
+    out, finite = kernel(x, pick, coef, npad)
+    assert finite
+    for r, cfc in enumerate(classes):
+        np.testing.assert_array_equal(out[r], cfc_filter(x[pick[r]], fs, cfc))
+    for bad in (np.nan, np.inf, -np.inf):
+        for k in (0, 1, npad, npad + 1, 200, 400 - npad - 2, 398, 399):
+            y = x.copy()
+            y[2, k] = bad
+            assert not kernel(y, pick, coef, npad)[1], (bad, k)
+            assert kernel(y, np.array([4, 0, 1, 0], dtype=np.intp), coef, npad)[1]  # the bad row not picked
+    huge = np.full((1, 400), 1.7e308)
+    huge[0, 1::2] = -1.7e308  # finite samples whose padding and outputs overflow
+    with np.errstate(over="ignore", invalid="ignore"):
+        assert not kernel(huge, np.zeros(1, dtype=np.intp), coef[:, :1].copy(), npad)[1]
 
 
 def test_evaluate_with_and_without_numba(runs: list[tuple[str, dict[str, np.ndarray], float]],
