@@ -157,7 +157,7 @@ def resampled_loops(ref_x: ArrayLike, ref_y: ArrayLike, cmp_x: ArrayLike, cmp_y:
     are finite 1-D float64 arrays already (as_signal gave them), not checked again."""
     rx, ry = as_signal(ref_x, "ref_x"), as_signal(ref_y, "ref_y")
     if comparison_validated:
-        cx, cy = cast(NDArray[np.float64], cmp_x), cast(NDArray[np.float64], cmp_y)
+        cx, cy = cast("NDArray[np.float64]", cmp_x), cast("NDArray[np.float64]", cmp_y)  # no runtime subscript
     else:
         cx, cy = as_signal(cmp_x, "cmp_x"), as_signal(cmp_y, "cmp_y")
     s, rxs, rys, sx, sy, step, ref_finite = _reference_loop(rx, ry, n)

@@ -23,13 +23,23 @@ compiled = _RATING.compiled
 numba_enabled = _RATING.numba_enabled
 
 
+# kernel -> its compiled form whose inner kernels compiled_calling bound (a compiled form made again after
+# KernelCompiler.forget is a new object, so its inner kernels are bound again)
+_bound: dict[Callable[..., Any], Callable[..., Any]] = {}
+
+
 def compiled_calling(kernel: Callable[..., Any], namespace: MutableMapping[str, Any],
                      inner: Mapping[str, Callable[..., Any]]) -> Callable[..., Any] | None:
     """`kernel` compiled after the compiled forms of the kernels it calls (`inner`: the global name `kernel`
     calls -> the plain kernel) are bound to those names in `namespace` (the globals of `kernel`'s module, where
-    numba looks them up when it compiles `kernel`); None when numba is off or a kernel does not compile."""
+    numba looks them up when it compiles `kernel`); None when numba is off or a kernel does not compile. The
+    binding is done once per compiled form (later calls: two dictionary lookups)."""
+    outer = compiled(kernel)
+    if outer is not None and _bound.get(kernel) is outer:
+        return outer
     done = {name: compiled(plain) for name, plain in inner.items()}
-    if any(k is None for k in done.values()):
+    if outer is None or any(k is None for k in done.values()):
         return None
     namespace.update(done)
-    return compiled(kernel)
+    _bound[kernel] = outer
+    return outer
