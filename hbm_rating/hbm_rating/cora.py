@@ -30,7 +30,7 @@ from .lagged_sums import lag_search
 from .parameters import parameters_with_overrides
 from .signals import as_signal, check_same_length, check_uniform_time
 
-__all__ = ["CoraResult", "cora", "cora_parameters", "cora_validated"]
+__all__ = ["CoraResult", "cora", "cora_parameters", "cora_validated", "cora_max_lag", "cora_result"]
 
 
 @dataclass(frozen=True)
@@ -88,19 +88,31 @@ def cora_validated(r: NDArray[np.float64], c: NDArray[np.float64], p: Mapping[st
     if corridor is None:
         corridor = corridor_score(r, c, inner=float(p["inner_corridor_width"]),
                                   outer=float(p["outer_corridor_width"]), exponent=float(p["corridor_exponent"]))
-    d_min, d_max = float(p["min_phase_shift"]) * n, float(p["max_phase_shift"]) * n
-    max_lag = int(math.floor(d_max))
+    max_lag = cora_max_lag(p, n)
     found = lag_search(r, c, max_lag, pearson=False)
     if not found.finite:
         raise SignalError("reference/comparison: zero energy over every shifted window, cross-correlation undefined")
-    lag, k_best = found.lag, found.value
+    return cora_result(p, n, corridor, found.lag, found.value, found.sxx, found.syy)
+
+
+def cora_max_lag(p: Mapping[str, Any], n: int) -> int:
+    """The largest shift (samples) of the cross-correlation of ``n``-sample signals: floor(D_MAX n)."""
+    return int(math.floor(float(p["max_phase_shift"]) * n))
+
+
+def cora_result(p: Mapping[str, Any], n: int, corridor: float, lag: int, k_best: float, sxx: float, syy: float
+                ) -> CoraResult:
+    """The CORA result of the corridor rating and the best shift ``lag`` of the cross-correlation of ``n``-sample
+    signals (its value ``k_best``, the sums of squares ``sxx``, ``syy`` over that shift's overlap), parameters
+    ``p``."""
+    d_min, d_max = float(p["min_phase_shift"]) * n, float(p["max_phase_shift"]) * n
     if abs(lag) <= d_min:
         v = 1.0
     elif abs(lag) >= d_max:
         v = 0.0
     else:
         v = ((d_max - abs(lag)) / (d_max - d_min)) ** float(p["phase_exponent"])
-    q = found.sxx / found.syy
+    q = sxx / syy
     g = (q if q <= 1.0 else 1.0 / q) ** float(p["size_exponent"])
     prog = (0.5 * (k_best + 1.0)) ** float(p["progression_exponent"])
     w = p["cross_correlation_weights"]

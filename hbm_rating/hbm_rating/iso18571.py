@@ -48,6 +48,7 @@ __all__ = [
     "smoothed_derivative",
     "smoothed_derivative_numpy",
     "iso18571_validated",
+    "iso_result",
 ]
 
 MIN_SAMPLES = 10
@@ -318,6 +319,13 @@ def iso18571_validated(dt: float, r: NDArray[np.float64], c: NDArray[np.float64]
         dc = smoothed_derivative(c_s, dt, pts)
         dr = smoothed_derivative(r_s, dt, pts)
         e_slope = _relative_abs_error(dc, dr)  # sum|dc - dr| / sum|dr|
+    return iso_result(p, z, e_p, lag, rho, e_mag, e_slope)
+
+
+def iso_result(p: Mapping[str, Any], z: float, e_p: float, lag: int, rho: float, e_mag: float, e_slope: float
+               ) -> ISO18571Result:
+    """The ISO/TS 18571 result of the corridor score ``z``, the phase score ``e_p`` of the shift ``lag`` (samples,
+    correlation ``rho``) and the magnitude and slope errors, with the parameters ``p``."""
     e_m = _error_score(e_mag, float(p["max_magnitude_error"]), float(p["magnitude_exponent"]))
     e_s = _error_score(e_slope, float(p["max_slope_error"]), float(p["slope_exponent"]))
 

@@ -43,6 +43,8 @@ __all__ = [
     "wifac",
     "madymo_rating",
     "madymo_validated",
+    "madymo_of_parts",
+    "wifac_delta",
     "aggregate_scores",
 ]
 
@@ -76,6 +78,11 @@ class RegionSummary:
 def _delta() -> float:
     """The WiFac threshold delta of data/methods.yaml, read once per process."""
     return float(method_parameters("madymo")["delta"])
+
+
+def wifac_delta() -> float:
+    """The WiFac threshold delta of data/methods.yaml (madymo.delta)."""
+    return _delta()
 
 
 @cache
@@ -146,7 +153,7 @@ def wifac(reference: ArrayLike, comparison: ArrayLike, *, delta: float | None = 
 def _wifac(f: NDArray[np.float64], g: NDArray[np.float64], d: float) -> float:
     sums = wifac_sums(f, g, d)  # the two sums below in one compiled pass (error_sums), bit for bit
     if sums is not None:
-        return float(1.0 - np.sqrt(sums[0] / max(d, sums[1])))
+        return _wifac_of_sums(sums[0], sums[1], d)
     w = f * f
     np.maximum(w, g * g, out=w)  # W_n = max(f_n^2, g_n^2)
     crit = f * g
@@ -156,6 +163,11 @@ def _wifac(f: NDArray[np.float64], g: NDArray[np.float64], d: float) -> float:
     np.square(crit, out=crit)
     np.multiply(w, crit, out=crit)  # W_n (1 - crit_n)^2
     return float(1.0 - np.sqrt(float(np.sum(crit)) / max(d, float(np.sum(w)))))
+
+
+def _wifac_of_sums(weighted: float, weights: float, d: float) -> float:
+    """WiFac of its two sums, sum W_n (1 - crit_n)^2 and sum W_n."""
+    return float(1.0 - np.sqrt(weighted / max(d, weights)))
 
 
 def madymo_rating(time_s: ArrayLike, reference: ArrayLike, comparison: ArrayLike) -> MadymoResult:
@@ -170,6 +182,13 @@ def madymo_validated(t: NDArray[np.float64], r: NDArray[np.float64], c: NDArray[
     ``r`` and comparison ``c``, all finite 1-D float64 arrays of one length >= 2."""
     i_f, i_g = _peak_indices(r, c, "peak value")  # the peak time rating uses the same two peaks
     return _result(_peak_value(r, c, i_f, i_g), _peak_time(t, i_f, i_g), _wifac(r, c, _delta()))
+
+
+def madymo_of_parts(t: NDArray[np.float64], r: NDArray[np.float64], c: NDArray[np.float64], i_f: int, i_g: int,
+                    weighted: float, weights: float) -> MadymoResult:
+    """:func:`madymo_validated` of its parts computed elsewhere (pair_kernel): the two peaks' indices (the reference
+    value of largest magnitude, nonzero, and the comparison extreme of its sign) and the two WiFac sums."""
+    return _result(_peak_value(r, c, i_f, i_g), _peak_time(t, i_f, i_g), _wifac_of_sums(weighted, weights, _delta()))
 
 
 def _result(pv: float, pt: float, wf: float) -> MadymoResult:

@@ -49,6 +49,7 @@ from .cross_plot import (
 from .errors import RatingError, SignalError, UnknownReferenceError
 from .iso18571 import ISO18571Result, corridor_score, iso18571_parameters, iso18571_validated, iso_grade
 from .madymo_rating import MadymoResult, madymo_band, madymo_validated
+from .pair_kernel import RatedPair, rate_pair
 from .report import MADYMO_METHODS, RatingReport, RatingResult
 from .scaling import known_subjects, scale_quantity, subject_length_ratio
 from .signals import as_signal, check_same_length, check_uniform_time
@@ -191,14 +192,18 @@ class _Signals:
     corridor score Z and CORA's corridor rating C are the same formula, and the default parameters agree."""
 
     def __init__(self, axis: _Axis, reference: NDArray[np.float64], comparison: NDArray[np.float64], *,
-                 finite: bool = False) -> None:
+                 finite: bool = False, all_methods: bool = False) -> None:
         """``finite``: reference and comparison are finite 1-D float64 arrays of the axis's length (the resampled
-        loops of a cross-plot when their resampling says so), so only the axis is checked."""
+        loops of a cross-plot when their resampling says so), so only the axis is checked. ``all_methods``: the
+        entry lists ISO18571, CORA and MADYMO, so the three are computed in one compiled call when they can be
+        (:func:`rate_pair`; the same results)."""
         self._axis = axis
         self._raw = (reference, comparison)
         self._finite = finite
         self._checked: tuple[float, NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]] | None = None
         self._corridor: dict[tuple[float, float, float], float] = {}
+        self._try_pair = all_methods
+        self._pair: RatedPair | None = None
 
     def checked(self) -> tuple[float, NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
         """(step, x, reference, comparison), else SignalError as iso18571 / cora / madymo_rating would raise."""
@@ -221,20 +226,38 @@ class _Signals:
             self._corridor[key] = corridor_score(r, c, inner=key[0], outer=key[1], exponent=key[2])
         return self._corridor[key]
 
+    def _rated_pair(self) -> RatedPair | None:
+        """:func:`rate_pair` of the signals with the default parameters, once, when the entry lists the three
+        methods (None otherwise, or where the methods take another path)."""
+        if self._try_pair:
+            self._try_pair = False
+            dt, x, r, c = self.checked()
+            self._pair = rate_pair(dt, x, r, c, *_default_parameters())
+        return self._pair
+
     def iso18571(self) -> ISO18571Result:
         """:func:`iso18571` with the default parameters."""
+        pair = self._rated_pair()
+        if pair is not None:
+            return pair.iso18571()
         dt, _, r, c = self.checked()
         p = _default_parameters()[0]
         return iso18571_validated(dt, r, c, p, corridor=self.corridor(p))
 
     def cora(self) -> CoraResult:
         """:func:`cora` with the default parameters."""
+        pair = self._rated_pair()
+        if pair is not None:
+            return pair.cora()
         _, _, r, c = self.checked()
         p = _default_parameters()[1]
         return cora_validated(r, c, p, corridor=self.corridor(p))
 
     def madymo(self) -> MadymoResult:
         """:func:`madymo_rating`."""
+        pair = self._rated_pair()
+        if pair is not None:
+            return pair.madymo()
         _, x, r, c = self.checked()
         return madymo_validated(x, r, c)
 
@@ -265,7 +288,9 @@ def _rate_entry(entry: CorridorEntry, ref: ReferenceCurves, source: str, t: NDAr
             # (cx, cy: slices of truncate_unloading's validated arrays; the loops: CROSS_PLOT_POINTS >= 10 samples)
             loops, arc_step, finite = resampled_loops(rx, ry, cx, cy, n=CROSS_PLOT_POINTS, comparison_validated=True)
             arc = _Axis(loops[0], arc_step)
-            comps = (_Signals(arc, loops[1], loops[3], finite=finite), _Signals(arc, loops[2], loops[4], finite=finite))
+            every = {"ISO18571", "CORA", "MADYMO"} <= set(entry.methods)
+            comps = (_Signals(arc, loops[1], loops[3], finite=finite, all_methods=every),
+                     _Signals(arc, loops[2], loops[4], finite=finite, all_methods=every))
 
         def rated(method: Callable[[_Signals], Any]) -> CrossPlotResult:
             assert loops is not None, "resampled above whenever ISO18571, CORA or MADYMO is listed"
@@ -310,7 +335,8 @@ def _rate_entry(entry: CorridorEntry, ref: ReferenceCurves, source: str, t: NDAr
         tu = np.linspace(tr[0], tr[-1], max(10, tr.size))
         yr = np.interp(tu, tr, yr)
         tr = tu
-    signals = _Signals(_Axis(tr), yr, np.interp(tr, t, y))
+    signals = _Signals(_Axis(tr), yr, np.interp(tr, t, y),
+                       all_methods={"ISO18571", "CORA", "MADYMO"} <= set(entry.methods))
     for m in entry.methods:
         if m == "ISO18571":
             r_iso = signals.iso18571()
