@@ -124,6 +124,17 @@ def _all_filter_pairs(runnable: frozenset[str]) -> tuple[tuple[str, int], ...]:
     return _filter_pairs(CRITERIA, runnable)
 
 
+def _prefilter_if_finite(ctx: EvalContext, pairs: Iterable[tuple[str, int]]) -> bool:
+    """ctx.prefilter(pairs) taking every picked row to be finite: True when that holds (cfc_filter_rows's kernel tells
+    from the filtered samples); False, with nothing filtered, when cfc_filter_rows raises, as it does on a NaN/Inf
+    row (the caller then finds the finite rows one by one and filters those, which raises any other error again)."""
+    try:
+        ctx.prefilter(pairs)
+    except InjuryError:
+        return False
+    return True
+
+
 @lru_cache(maxsize=16)
 def _run_time(n: int, sample_rate_hz: float) -> UniformTime:
     """The checked time vector (s) of n samples at sample_rate_hz (Hz) from 0 s, made once per length and rate
@@ -158,17 +169,27 @@ def evaluate(channels: Mapping[str, Any], sample_rate_hz: float, subject_id: str
     else:
         used = {c: arrays[c] for c in codes if c in arrays}  # the channels in use
         table = _rows_of_one_array(used)
+    finite: dict[str, bool] | None = None
     if table is None:  # stacked once
         samples = np.array(list(used.values()), dtype=float) if used else np.empty((0, n))  # rows of one length n
         table = ChannelTable({c: i for i, c in enumerate(used)}, samples)
         finite = _all_finite(used, table.samples)
-    else:  # only the rows in use
-        finite = dict(zip(table.row, rows_finite(table.samples, list(table.row.values())), strict=True))
     ctx = EvalContext(arrays, float(sample_rate_hz), _run_time(n, float(sample_rate_hz)), subject_id, params,
                       table)
-    runnable = frozenset(c for c, ok in finite.items() if ok)  # channels present and finite
-    # every runnable criterion's channels, filtered by one cfc_filter_rows call
-    ctx.prefilter(_filter_pairs(specs, runnable) if criteria is not None else _all_filter_pairs(runnable))
+
+    def filter_pairs(runnable: frozenset[str]) -> tuple[tuple[str, int], ...]:
+        return _filter_pairs(specs, runnable) if criteria is not None else _all_filter_pairs(runnable)
+
+    # every runnable criterion's channels, filtered by one cfc_filter_rows call: first taking every present row to be
+    # finite (the filter checks that on the rows it filters), else after finding the finite rows one by one
+    present = frozenset(table.row)
+    if finite is None and _prefilter_if_finite(ctx, filter_pairs(present)):
+        runnable = present
+    else:
+        if finite is None:
+            finite = dict(zip(table.row, rows_finite(table.samples, list(table.row.values())), strict=True))
+        runnable = frozenset(c for c, ok in finite.items() if ok)  # channels present and finite
+        ctx.prefilter(filter_pairs(runnable))
     results: list[CriterionResult] = []
     for spec in specs:
         if runnable.issuperset(spec.channels):
@@ -184,7 +205,7 @@ def evaluate(channels: Mapping[str, Any], sample_rate_hz: float, subject_id: str
             note = " (not in channels.yaml; requested from hbm_sim)" if proposed else ""
             status, reason = NOT_COMPUTABLE, f"missing channels {missing}{note}"
         else:
-            counts = {c: int(np.count_nonzero(~np.isfinite(arrays[c]))) for c in spec.channels if not finite[c]}
+            counts = {c: bad for c in spec.channels if (bad := int(np.count_nonzero(~np.isfinite(arrays[c]))))}
             status, reason = INVALID, f"NaN/Inf samples in channels {counts}"
         results.append(CriterionResult(name=spec.name, region=spec.region, status=status, unit=spec.unit,
                                        channels=spec.channels, reason=reason))

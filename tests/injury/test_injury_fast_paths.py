@@ -6,9 +6,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from hbm_injury import InvalidSignalError, evaluate
+from hbm_injury import InvalidParameterError, InvalidSignalError, evaluate
 from hbm_injury.evaluate import _all_finite
-from hbm_injury.registry import CRITERIA, EvalContext
+from hbm_injury.registry import CRITERIA, HEAD_AC, PELV_AC, EvalContext
 from hbm_injury.signals import UniformTime, check_time, time_vector, uniform_time
 
 FS = 10_000.0
@@ -224,6 +224,38 @@ def test_channel_rows_give_the_records_of_separate_arrays() -> None:
         evaluate(ChannelRows(np.ascontiguousarray(table[:, :4]), codes), FS, "50M")
     with pytest.raises(InvalidSignalError, match="at least 5 samples each, got 0"):
         evaluate(ChannelRows(np.empty((0, 100)), []), FS, "50M")
+
+
+def test_channel_rows_with_bad_rows_give_the_records_of_separate_arrays() -> None:
+    """evaluate on a ChannelRows first filters every present row as if finite; a NaN/Inf row (in use or not, at either
+    end), a CFC class the sample rate cannot carry on the NaN rows only, and a criteria subset give the records of
+    separate arrays (which are checked row by row first)."""
+    from hbm_injury import ChannelRows
+
+    ch = _channels()
+    codes = [*ch, "XXUNUSED00000000"]
+    clean = np.stack([*(ch[c] for c in ch), np.zeros(1500)])
+    inf, nan = np.inf, np.nan
+    cases: list[tuple[dict[str, tuple[int, float]], float, list[str] | None]] = [
+        ({"11CHST0000HBDSX0": (0, nan)}, FS, None),
+        ({"11FEMRLE00HBFOZ0": (1499, inf), "11NECKUP00HBFOZ0": (700, -inf)}, FS, None),
+        ({"XXUNUSED00000000": (3, nan)}, FS, None),
+        ({"11HEAD0000HBAVX0": (10, inf)}, FS, ["BrIC", "HIC15", "Nij"]),
+        # CFC 1000 needs > 4155 Hz: at 3000 Hz only the NaN head and pelvis accelerations keep evaluate from raising
+        ({c: (5, nan) for c in (*HEAD_AC, *PELV_AC)}, 3000.0, None),
+    ]
+    for bad, fs, names in cases:
+        table = clean.copy()
+        for code, (at, value) in bad.items():
+            table[codes.index(code), at] = value
+        separate = {c: table[k].copy() for k, c in enumerate(codes)}
+        got = evaluate(ChannelRows(table, codes), fs, "50M", criteria=names)
+        assert repr(list(got)) == repr(list(evaluate(separate, fs, "50M", criteria=names)))
+        assert any(r.status == "invalid" for r in got) == (set(bad) != {"XXUNUSED00000000"})
+    with pytest.raises(InvalidParameterError, match="needs a sample rate above"):  # as the separate arrays raise
+        evaluate(ChannelRows(clean.copy(), codes), 3000.0, "50M")
+    with pytest.raises(InvalidParameterError, match="needs a sample rate above"):
+        evaluate({c: clean[k].copy() for k, c in enumerate(codes)}, 3000.0, "50M")
 
 
 def test_filter_pairs_made_once_per_channel_set() -> None:
