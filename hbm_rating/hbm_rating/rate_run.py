@@ -42,6 +42,7 @@ from .corridors import (
 from .cross_plot import (
     CrossPlotResult,
     arc_length_resample,
+    clipped_resampled_loops,
     cross_plot_means,
     resampled_loops,
     truncate_unloading,
@@ -276,17 +277,25 @@ def _rate_entry(entry: CorridorEntry, ref: ReferenceCurves, source: str, t: NDAr
 
     rx, ry = ref.mean
     if entry.kind == "cross_plot":
-        reached = x >= rx[0]
-        start = int(reached.argmax())  # the first sample at or beyond the reference's first x; 0 when none is
-        cx, cy = truncate_unloading(x[start:], y[start:], float(ry[-1]))
-        if cx.size < 10:
-            raise SignalError(f"{entry.signal}: fewer than 10 samples of the run within the reference span")
         # both loops at CROSS_PLOT_POINTS arc lengths, once for all the methods that rate the resampled loops
         # (the reference loop and its arc lengths are the cached read-only arrays: the methods only read them)
         loops: tuple[NDArray[np.float64], ...] | None = None
-        if {"ISO18571", "CORA", "MADYMO"} & set(entry.methods):
-            # (cx, cy: slices of truncate_unloading's validated arrays; the loops: CROSS_PLOT_POINTS >= 10 samples)
-            loops, arc_step, finite = resampled_loops(rx, ry, cx, cy, n=CROSS_PLOT_POINTS, comparison_validated=True)
+        rated_loops = {"ISO18571", "CORA", "MADYMO"} & set(entry.methods)
+        clipped = clipped_resampled_loops(rx, ry, x, y, n=CROSS_PLOT_POINTS) if rated_loops else None
+        if clipped is not None:  # the steps below in one compiled call (the same numbers)
+            loops, arc_step, finite, start, size = clipped
+            cx, cy = x[start:start + size], y[start:start + size]
+        else:
+            reached = x >= rx[0]
+            start = int(reached.argmax())  # the first sample at or beyond the reference's first x; 0 when none is
+            cx, cy = truncate_unloading(x[start:], y[start:], float(ry[-1]))
+            if cx.size < 10:
+                raise SignalError(f"{entry.signal}: fewer than 10 samples of the run within the reference span")
+            if rated_loops:
+                # (cx, cy: slices of truncate_unloading's validated arrays; the loops: CROSS_PLOT_POINTS >= 10)
+                loops, arc_step, finite = resampled_loops(rx, ry, cx, cy, n=CROSS_PLOT_POINTS,
+                                                          comparison_validated=True)
+        if loops is not None:
             arc = _Axis(loops[0], arc_step)
             every = {"ISO18571", "CORA", "MADYMO"} <= set(entry.methods)
             comps = (_Signals(arc, loops[1], loops[3], finite=finite, all_methods=every),

@@ -91,3 +91,53 @@ def test_rate_pair_declines_other_parameters() -> None:
     assert rate_pair(0.1, x, r, 0.9 * r, iso18571_parameters({"inner_corridor_width": 0.1}), cora_parameters()) is None
     assert rate_pair(0.1, x, r, 0.9 * r, iso18571_parameters({"corridor_exponent": 3.0}),
                      cora_parameters({"corridor_exponent": 3.0})) is None
+
+
+def _steps_one_by_one(rx: np.ndarray, ry: np.ndarray, x: np.ndarray, y: np.ndarray, n: int) -> tuple[object, ...]:
+    """rate_run's cross-plot steps as before: the first sample at or beyond rx[0], truncate_unloading at ry[-1],
+    resampled_loops of the clipped loop."""
+    from hbm_rating.cross_plot import resampled_loops, truncate_unloading
+
+    start = int((x >= rx[0]).argmax())
+    cx, cy = truncate_unloading(x[start:], y[start:], float(ry[-1]))
+    if cx.size < 10:
+        raise ValueError("too short")
+    loops, step, finite = resampled_loops(rx, ry, cx, cy, n=n, comparison_validated=True)
+    return loops, step, finite, start, cx.size
+
+
+def test_clipped_resampled_loops_equal_the_steps_one_by_one(shared_dir: Path) -> None:
+    """cross_plot.clipped_resampled_loops (clip, truncate and resample in one compiled call) gives the loops, step,
+    finiteness and clipped span that the steps one by one give, bit for bit: the Lebarbe 6.7 m/s max and min
+    curves and noisy, shifted copies against the mean loop (one starting below the reference's first x, one never
+    reaching it, one never unloading to its last force); None for a NaN after the start, a clipped part under 10
+    samples and a reference without extent."""
+    from hbm_rating import load_reference
+    from hbm_rating.cross_plot import clipped_resampled_loops
+
+    if not numba_enabled():
+        pytest.skip("the compiled kernels are not in use (numba absent or HBM_RATING_NO_NUMBA set)")
+    ref = load_reference("lebarbe2012_thorax_frontal_6_7")
+    rx, ry = ref.mean
+    rng = np.random.default_rng(23)
+    cases = [(np.asarray(c[0], dtype=np.float64), np.asarray(c[1], dtype=np.float64)) for c in (ref.upper, ref.lower)]
+    base_x = np.concatenate((np.linspace(-0.01, 0.0, 50), np.interp(np.linspace(0, 1, 900),
+                                                                    np.linspace(0, 1, rx.size), rx)))
+    base_y = np.concatenate((np.zeros(50), np.interp(np.linspace(0, 1, 900), np.linspace(0, 1, ry.size), ry)))
+    cases.append((base_x + 1e-4 * rng.normal(size=base_x.size), base_y + 20.0 * rng.normal(size=base_y.size)))
+    cases.append((base_x - 1.0, base_y))  # never reaches rx[0]: from sample 0
+    cases.append((base_x, base_y + 5.0 * float(np.max(ry))))  # never unloads to ry[-1]: to the end
+    for n in (10, 1000):
+        for k, (x, y) in enumerate(cases):
+            got = clipped_resampled_loops(rx, ry, x, y, n=n)
+            want = _steps_one_by_one(rx, ry, x, y, n)
+            assert got is not None, k
+            assert got[1:] == want[1:], k
+            for a, b in zip(got[0], want[0], strict=True):
+                np.testing.assert_array_equal(a, b)
+    x, y = cases[2]
+    bad = y.copy()
+    bad[700] = np.nan
+    assert clipped_resampled_loops(rx, ry, x, bad, n=1000) is None
+    assert clipped_resampled_loops(rx, ry, x[-60:], y[-60:] * 0.0 + float(ry[-1]) - 1.0, n=1000) is None
+    assert clipped_resampled_loops(np.zeros(rx.size), ry, x, y, n=1000) is None
