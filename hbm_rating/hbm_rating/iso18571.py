@@ -30,7 +30,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .dtw import _band, _dtw_kernel, dtw_path
-from .error_sums import ABS_ERROR, _term_sums_kernel, abs_error_sums
+from .error_sums import ABS_ERROR, _term_sums_kernel, abs_error_sums, compiled_term_sums
 from .errors import ParameterError, SignalError
 from .jit import compiled, compiled_calling
 from .lagged_sums import lag_search
@@ -242,6 +242,8 @@ _derivative_jit: Any = None  # typed Any: None until the compiled kernel is set
 
 def _compiled_warped_errors() -> Callable[..., Any] | None:
     """:func:`_warped_errors_kernel` compiled, with the three kernels it calls; None without numba."""
+    if compiled_term_sums() is None:  # (binds the summation kernel _term_sums_kernel calls)
+        return None
     return compiled_calling(_warped_errors_kernel, globals(), {
         "_dtw_jit": _dtw_kernel, "_sums_jit": _term_sums_kernel, "_derivative_jit": _smoothed_derivative_kernel})
 

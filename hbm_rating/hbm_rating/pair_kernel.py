@@ -20,7 +20,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .cora import CoraResult, cora_max_lag, cora_result
-from .error_sums import WIFAC, _term_sums_kernel
+from .error_sums import WIFAC, _numpy_sum_kernel, _term_sums_kernel
 from .iso18571 import (
     ISO18571Result,
     _compiled_warped_errors,
@@ -32,7 +32,6 @@ from .iso18571 import (
 from .jit import compiled_calling
 from .lagged_sums import _compiled_lag_search, _lag_grid, _lag_search_kernel, preferred_lag_order
 from .madymo_rating import MadymoResult, madymo_of_parts, wifac_delta
-from .signals import mean_of
 
 __all__ = ["RatedPair", "rate_pair"]
 
@@ -44,6 +43,7 @@ _corridor_jit: Any = None  # typed Any: None until the compiled kernel is set
 _lag_jit: Any = None  # typed Any: None until the compiled kernel is set
 _warped_jit: Any = None  # typed Any: None until the compiled kernel is set
 _sums_jit: Any = None  # typed Any: None until the compiled kernel is set
+_sum_jit: Any = None  # typed Any: None until the compiled kernel is set
 
 
 def _compiled_pair() -> Callable[..., Any] | None:
@@ -52,19 +52,20 @@ def _compiled_pair() -> Callable[..., Any] | None:
         return None
     return compiled_calling(_pair_kernel, globals(), {
         "_corridor_jit": _corridor_values_kernel, "_lag_jit": _lag_search_kernel,
-        "_warped_jit": _warped_errors_kernel, "_sums_jit": _term_sums_kernel})
+        "_warped_jit": _warped_errors_kernel, "_sums_jit": _term_sums_kernel, "_sum_jit": _numpy_sum_kernel})
 
 
 def _pair_kernel(r: NDArray[np.float64], c: NDArray[np.float64], inner: float, outer: float, square: bool,
-                 iso_lag: int, r_mean: float, c_mean: float, iso_m: NDArray[np.float64],
+                 iso_lag: int, iso_m: NDArray[np.float64],
                  iso_order: NDArray[np.intp], dtw_window: float, dt: float, points: int, cora_lag: int,
                  cora_m: NDArray[np.float64], cora_order: NDArray[np.intp], delta: float
-                 ) -> tuple[bool, NDArray[np.float64], int, float, float, float, float, float, int, float, float,
-                            float, int, int, float, float]:
+                 ) -> tuple[bool, float, int, float, float, float, float, float, int, float, float, float, int, int,
+                            float, float]:
     """The compiled steps of iso18571_validated, cora_validated and madymo_validated on one pair (compiled by numba):
-    (usable, corridor values, ISO best lag index, its correlation, the four warped error sums, CORA best lag index,
+    (usable, corridor score, ISO best lag index, its correlation, the four warped error sums, CORA best lag index,
     its value, sxx, syy, reference peak index, comparison peak index, the two WiFac sums). ``usable`` False: a case
-    the methods handle otherwise (all-zero reference, no finite correlation, an unusable width), the rest unset."""
+    the methods handle otherwise (all-zero reference, no finite correlation, an unusable width), the rest unset.
+    The means (corridor score, the phase search's centring) are mean_of's: numpy's sum divided by the size."""
     n = r.size
     norm = 0.0
     i_f = 0
@@ -73,13 +74,12 @@ def _pair_kernel(r: NDArray[np.float64], c: NDArray[np.float64], inner: float, o
         if a > norm:
             norm = a
             i_f = i
-    empty = np.empty(0)
     if norm == 0.0 or not inner * norm < outer * norm:
-        return False, empty, 0, 0.0, 0.0, 0.0, 0.0, 0.0, 0, 0.0, 0.0, 0.0, 0, 0, 0.0, 0.0
-    corridor = _corridor_jit(r, c, inner * norm, outer * norm, square)
-    best, rho, finite, _, _ = _lag_jit(r, c, iso_lag, True, r_mean, c_mean, iso_m, iso_order, True)
+        return False, 0.0, 0, 0.0, 0.0, 0.0, 0.0, 0.0, 0, 0.0, 0.0, 0.0, 0, 0, 0.0, 0.0
+    corridor = _sum_jit(_corridor_jit(r, c, inner * norm, outer * norm, square)) / n
+    best, rho, finite, _, _ = _lag_jit(r, c, iso_lag, True, _sum_jit(r) / n, _sum_jit(c) / n, iso_m, iso_order, True)
     if not finite:
-        return False, empty, 0, 0.0, 0.0, 0.0, 0.0, 0.0, 0, 0.0, 0.0, 0.0, 0, 0, 0.0, 0.0
+        return False, 0.0, 0, 0.0, 0.0, 0.0, 0.0, 0.0, 0, 0.0, 0.0, 0.0, 0, 0, 0.0, 0.0
     lag = best - iso_lag  # lags -iso_lag .. iso_lag
     if lag >= 0:
         c_s, r_s = c[lag:], r[:n - lag]
@@ -88,11 +88,11 @@ def _pair_kernel(r: NDArray[np.float64], c: NDArray[np.float64], inner: float, o
     m = r_s.size
     radius = int(math.ceil(dtw_window * m)) - 1
     if m < 2:
-        return False, empty, 0, 0.0, 0.0, 0.0, 0.0, 0.0, 0, 0.0, 0.0, 0.0, 0, 0, 0.0, 0.0
+        return False, 0.0, 0, 0.0, 0.0, 0.0, 0.0, 0.0, 0, 0.0, 0.0, 0.0, 0, 0, 0.0, 0.0
     m1, m2, s1, s2 = _warped_jit(c_s, r_s, max(0, min(radius, m - 1)), dt, points)
     c_best, k_best, c_finite, sxx, syy = _lag_jit(r, c, cora_lag, False, 0.0, 0.0, cora_m, cora_order, False)
     if not c_finite:
-        return False, empty, 0, 0.0, 0.0, 0.0, 0.0, 0.0, 0, 0.0, 0.0, 0.0, 0, 0, 0.0, 0.0
+        return False, 0.0, 0, 0.0, 0.0, 0.0, 0.0, 0.0, 0, 0.0, 0.0, 0.0, 0, 0, 0.0, 0.0
     i_g = 0
     if r[i_f] > 0:  # g.argmax() (the first maximum), else g.argmin() (the first minimum)
         for i in range(1, n):
@@ -160,7 +160,7 @@ def rate_pair(dt: float, x: NDArray[np.float64], r: NDArray[np.float64], c: NDAr
     if kernel is None or not (r.flags.c_contiguous and c.flags.c_contiguous):
         return None
     (usable, corridor, best, rho, m1, m2, s1, s2, c_best, k_best, sxx, syy, i_f, i_g, w1,
-     w2) = kernel(r, c, key[0], key[1], key[2] == 2.0, iso_lag, mean_of(r), mean_of(c), _lag_grid(n, iso_lag)[1],
+     w2) = kernel(r, c, key[0], key[1], key[2] == 2.0, iso_lag, _lag_grid(n, iso_lag)[1],
                   preferred_lag_order(iso_lag), float(iso_p["dtw_window"]), float(dt),
                   int(iso_p["slope_smoothing_points"]), cora_lag, _lag_grid(n, cora_lag)[1],
                   preferred_lag_order(cora_lag), wifac_delta())
@@ -168,6 +168,6 @@ def rate_pair(dt: float, x: NDArray[np.float64], r: NDArray[np.float64], c: NDAr
         return None
     lag = int(best) - iso_lag
     e_p = 1.0 if lag == 0 else _error_score(abs(lag), limit, float(iso_p["phase_exponent"]))
-    return RatedPair(x, r, c, iso_p, cora_p, (mean_of(corridor), lag, e_p, float(rho), m1 / m2, s1 / s2,
+    return RatedPair(x, r, c, iso_p, cora_p, (float(corridor), lag, e_p, float(rho), m1 / m2, s1 / s2,
                                               int(c_best) - cora_lag, float(k_best), float(sxx), float(syy),
                                               int(i_f), int(i_g), float(w1), float(w2)))

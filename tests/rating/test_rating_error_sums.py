@@ -90,3 +90,19 @@ def test_known_values() -> None:
     f = np.array([1.0, -2.0, 3.0])
     assert wifac_sums(f, f, 1e-6) == (0.0, 14.0)
     assert wifac_sums(f, -f, 1e-6) == (14.0, 14.0)
+
+
+@pytest.mark.parametrize("n", [0, *LENGTHS])
+def test_numpy_sum_equals_add_reduce(n: int) -> None:
+    """error_sums.numpy_sum (the summation kernel the term sums, the pair kernel's means and the time-step check use)
+    == float(np.add.reduce(v)) bit for bit: signed values over six decades, their absolute values, a contiguous
+    slice of a larger array."""
+    from hbm_rating.error_sums import numpy_sum
+
+    rng = np.random.default_rng(n + 31)
+    v = _random(n, rng)
+    for values in (v, np.abs(v), _random(n + 5, rng)[3:n + 3]):
+        got = numpy_sum(values)
+        want = float(np.add.reduce(values))
+        assert got == want or (math.isnan(want) and got is not None and math.isnan(got)), n
+        assert got is not None and math.copysign(1.0, got) == math.copysign(1.0, want)

@@ -310,3 +310,33 @@ def test_mean_of_equals_np_mean() -> None:
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)
         assert np.isnan(mean_of(np.empty(0)))
+
+
+def test_check_uniform_time_compiled_equals_numpy(monkeypatch: pytest.MonkeyPatch) -> None:
+    """signals.check_uniform_time by its compiled pass and by numpy (the kernel switched off): the same step bit for
+    bit on uniform vectors (the run's 1501 samples at 10 kHz, arc lengths, jittered within the tolerance), and the
+    same errors (a repeated sample, a step over the tolerance)."""
+    import importlib
+
+    from hbm_rating.errors import SignalError
+    from hbm_rating.jit import numba_enabled
+
+    signals = importlib.import_module("hbm_rating.signals")
+    if not numba_enabled():
+        pytest.skip("the compiled kernel is not in use (numba absent or HBM_RATING_NO_NUMBA set)")
+    rng = np.random.default_rng(41)
+    good = [np.arange(1501) * 1e-4, np.linspace(0.0, 1.0, 1000), np.linspace(-2.0, 3.0, 11),
+            np.arange(300) * 0.01 + rng.uniform(-1e-10, 1e-10, size=300)]
+    bad = [np.array([0.0, 0.1, 0.1, 0.3]), np.array([0.0, 0.1, 0.2, 0.35]), np.array([0.0, -0.1, -0.2])]
+
+    def outcomes() -> list[object]:
+        out: list[object] = [signals.check_uniform_time(t) for t in good]
+        for t in bad:
+            with pytest.raises(SignalError) as err:
+                signals.check_uniform_time(t)
+            out.append(str(err.value))
+        return out
+
+    compiled = outcomes()
+    monkeypatch.setattr(signals, "_compiled_time_steps", lambda: None)
+    assert compiled == outcomes()
