@@ -86,28 +86,14 @@ def clip_3ms(time_s: np.ndarray, signal: np.ndarray, duration_s: float = 0.003,
     if k < 1 or k > x.size:
         raise InvalidSignalError(
             f"duration_s={duration_s} s needs between 1 and {x.size} samples at dt={dt} s, got {k}")
-    if mode == "cumulative":
-        kernel = compiled(_clip_kernel)
-        if kernel is None:
-            level = float(np.partition(x, x.size - k)[x.size - k])
-            idx = int((x >= level).argmax())
-        else:
-            level, idx = kernel(x, k)
+    if mode == "cumulative":  # numpy's selection (vectorised): ~2x faster than numba's np.partition
+        level = float(np.partition(x, x.size - k)[x.size - k])
+        idx = int((x >= level).argmax())
         return PeakResult(level, float(t[idx]))
     windows = np.lib.stride_tricks.sliding_window_view(x, k)
     mins = windows.min(axis=1)
     i = int(mins.argmax())
     return PeakResult(float(mins[i]), float(t[i]), (float(t[i]), float(t[i + k - 1])))
-
-
-def _clip_kernel(x: np.ndarray, k: int) -> tuple[float, int]:
-    """(the k-th largest sample of the finite `x`, the first sample at or above it): the cumulative clip's level by
-    the same selection (np.partition) and its first index (compiled by numba)."""
-    level = np.partition(x, x.size - k)[x.size - k]
-    for j in range(x.size):
-        if x[j] >= level:
-            return level, j
-    return level, 0
 
 
 def bric_critical(method: str = "average") -> tuple[float, float, float]:

@@ -345,9 +345,10 @@ def test_resultant_g_compiled_equals_numpy(runs: list[tuple[str, dict[str, np.nd
 
 def test_clip_and_bric_kernels_equal_numpy(runs: list[tuple[str, dict[str, np.ndarray], float]],
                                            monkeypatch: pytest.MonkeyPatch) -> None:
-    """clip_3ms (cumulative) and bric with their compiled searches give the numpy forms' results (repr: every float
-    exactly): real head resultants and angular velocities, rounded random records full of ties and signed zeros; a
-    NaN component still raises, as before."""
+    """bric with its compiled search gives the numpy form's results (repr: every float exactly) and clip_3ms
+    (cumulative, numpy's selection) the k-th largest sample of a full sort and the first sample at it: real head
+    resultants and angular velocities, rounded random records full of ties and signed zeros; a NaN component still
+    raises, as before."""
     pytest.importorskip("numba")
     rng = np.random.default_rng(37)
     records = []
@@ -365,10 +366,15 @@ def test_clip_and_bric_kernels_equal_numpy(runs: list[tuple[str, dict[str, np.nd
         out = []
         for x, dt in records:
             t = uniform_time(np.arange(x.size) * dt)
-            out.append(repr(head.clip_3ms(t, x)))
-            out.append(repr(head.clip_3ms(t, x, duration_s=x.size * dt)))  # every sample: the minimum
             out.append(repr(head.bric(t, x, -x[::-1].copy(), np.roll(x, 3))))
         return out
+
+    for x, dt in records:
+        t = uniform_time(np.arange(x.size) * dt)
+        for k in (int(round(0.003 / dt)), x.size):  # 3 ms; every sample: the minimum
+            level = np.sort(x)[x.size - k]
+            got = head.clip_3ms(t, x, duration_s=k * dt)
+            assert got.value == level and got.time == t[np.flatnonzero(x >= level)[0]]
 
     fast, plain = _compiled_and_plain(monkeypatch, results)
     assert fast == plain
