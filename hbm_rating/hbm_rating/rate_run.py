@@ -26,6 +26,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from hbm_injury import cfc_filter
 from hbm_injury.cfc_filter import cfc_filter_rows
+from hbm_injury.channel_rows import ChannelRows, is_channel_rows
 from hbm_injury.errors import InjuryError
 
 from .content_cache import cached_by_content
@@ -113,10 +114,18 @@ def _channels(channels: Mapping[str, ArrayLike], axes: tuple[AxisSpec, ...], t: 
     done one by one, which raises the error :func:`_channel` gives in that order."""
     if len(axes) > 1 and all(a.cfc is not None and not a.components for a in axes):
         try:
-            raw = np.empty((len(axes), t.size))
-            for row, a in enumerate(axes):
-                raw[row] = _raw_channel(channels, a, t)
-            rows = cfc_filter_rows(raw, 1.0 / float(t[1] - t[0]), [float(a.cfc) for a in axes if a.cfc is not None])
+            classes = [float(a.cfc) for a in axes if a.cfc is not None]
+            if (isinstance(channels, ChannelRows) and is_channel_rows(channels) and channels.n_samples == t.size
+                    and all(a.channel in channels for a in axes)):
+                # the run's table itself, its rows picked by number: cfc_filter_rows raises on a non-finite picked
+                # row, as _raw_channel does (the axes are then done one by one, which raise _raw_channel's error)
+                rows = cfc_filter_rows(channels.table, 1.0 / float(t[1] - t[0]), classes,
+                                       rows=[channels.row[str(a.channel)] for a in axes])
+            else:
+                raw = np.empty((len(axes), t.size))
+                for row, a in enumerate(axes):
+                    raw[row] = _raw_channel(channels, a, t)
+                rows = cfc_filter_rows(raw, 1.0 / float(t[1] - t[0]), classes)
             return [row * a.sign for row, a in zip(rows, axes, strict=True)]
         except (SignalError, InjuryError):
             pass

@@ -293,6 +293,46 @@ def test_cross_plot_channels_filtered_together_equal_one_by_one(lebarbe_run: Any
     assert "11CHSTIMSPHBDSX0 missing" in error(_channels, broken[0][0], axes, t)
 
 
+def test_cross_plot_channels_from_channel_rows_equal_one_by_one(lebarbe_run: Any) -> None:
+    """_channels on the run as hbm_injury.ChannelRows (both axes filtered from the run's table by row number) against
+    _channel per axis on a dict of copies: the same arrays bit for bit, and a NaN or an infinity in either axis's
+    row gives the error _channel gives (the y axis first), also with both broken."""
+    from hbm_injury.channel_rows import ChannelRows
+    from hbm_rating.errors import SignalError
+    from hbm_rating.rate_run import _channels
+
+    entry = corridors_for_case("thorax_frontal_lebarbe2012_6_7")[0]
+    t = lebarbe_run.time_s
+    codes = list(lebarbe_run.channels)
+    table = np.array([np.asarray(lebarbe_run.channels[c], dtype=np.float64) for c in codes])
+    axes = (entry.y, entry.x)
+
+    def one_by_one(tab: np.ndarray) -> list[np.ndarray] | str:
+        chans = {c: tab[k].copy() for k, c in enumerate(codes)}
+        try:
+            return [_channel(chans, a, t) for a in axes]
+        except SignalError as exc:
+            return str(exc)
+
+    def from_rows(tab: np.ndarray) -> list[np.ndarray] | str:
+        try:
+            return _channels(ChannelRows(tab, codes), axes, t)
+        except SignalError as exc:
+            return str(exc)
+
+    got, want = from_rows(table), one_by_one(table)
+    assert isinstance(got, list) and isinstance(want, list)
+    for g, w in zip(got, want, strict=True):
+        np.testing.assert_array_equal(g, w)
+    ix, iy = codes.index(str(entry.x.channel)), codes.index(str(entry.y.channel))
+    for rows, value in (([ix], np.nan), ([iy], np.inf), ([ix, iy], np.nan)):
+        broken = table.copy()
+        for k in rows:
+            broken[k, 100] = value
+        message = from_rows(broken)
+        assert isinstance(message, str) and message == one_by_one(broken)
+
+
 def test_mean_of_equals_np_mean() -> None:
     """signals.mean_of is np.mean's float bit for bit: float64 arrays of lengths across numpy's summation blocks,
     strided views, integers (np.mean's float64 accumulation), and np.mean's NaN for an empty array."""
