@@ -215,8 +215,8 @@ def parse_yaml(text: str) -> Any:
 
 
 def _read_file(path: Path) -> bytes:
-    """The whole file at ``path`` by the descriptor (open, fstat, read, close: a buffered ``open`` adds four
-    system calls, which cost as much as the read of a small file)."""
+    """The whole file at ``path`` by the descriptor: open, fstat, read, close (a buffered ``open`` and ``read``
+    make nine system calls for it: a second fstat, an ioctl, two lseek and a read that finds the end)."""
     fd = os.open(path, os.O_RDONLY)
     try:
         size = os.fstat(fd).st_size
