@@ -75,14 +75,9 @@ class RegionSummary:
 
 
 @cache
-def _delta() -> float:
-    """The WiFac threshold delta of data/methods.yaml, read once per process."""
-    return float(method_parameters("madymo")["delta"])
-
-
 def wifac_delta() -> float:
-    """The WiFac threshold delta of data/methods.yaml (madymo.delta)."""
-    return _delta()
+    """The WiFac threshold delta of data/methods.yaml (madymo.delta), read once per process."""
+    return float(method_parameters("madymo")["delta"])
 
 
 @cache
@@ -147,7 +142,7 @@ def wifac(reference: ArrayLike, comparison: ArrayLike, *, delta: float | None = 
     f = as_signal(reference, "reference")
     g = as_signal(comparison, "comparison")
     check_same_length(reference=f, comparison=g)
-    return _wifac(f, g, _delta() if delta is None else float(delta))
+    return _wifac(f, g, wifac_delta() if delta is None else float(delta))
 
 
 def _wifac(f: NDArray[np.float64], g: NDArray[np.float64], d: float) -> float:
@@ -181,14 +176,15 @@ def madymo_validated(t: NDArray[np.float64], r: NDArray[np.float64], c: NDArray[
     """:func:`madymo_rating` of signals validated by the caller: time ``t`` uniform and increasing, reference
     ``r`` and comparison ``c``, all finite 1-D float64 arrays of one length >= 2."""
     i_f, i_g = _peak_indices(r, c, "peak value")  # the peak time rating uses the same two peaks
-    return _result(_peak_value(r, c, i_f, i_g), _peak_time(t, i_f, i_g), _wifac(r, c, _delta()))
+    return _result(_peak_value(r, c, i_f, i_g), _peak_time(t, i_f, i_g), _wifac(r, c, wifac_delta()))
 
 
 def madymo_of_parts(t: NDArray[np.float64], r: NDArray[np.float64], c: NDArray[np.float64], i_f: int, i_g: int,
                     weighted: float, weights: float) -> MadymoResult:
     """:func:`madymo_validated` of its parts computed elsewhere (pair_kernel): the two peaks' indices (the reference
     value of largest magnitude, nonzero, and the comparison extreme of its sign) and the two WiFac sums."""
-    return _result(_peak_value(r, c, i_f, i_g), _peak_time(t, i_f, i_g), _wifac_of_sums(weighted, weights, _delta()))
+    wf = _wifac_of_sums(weighted, weights, wifac_delta())
+    return _result(_peak_value(r, c, i_f, i_g), _peak_time(t, i_f, i_g), wf)
 
 
 def _result(pv: float, pt: float, wf: float) -> MadymoResult:
